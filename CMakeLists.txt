@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(vbi VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VBI_WERROR "Treat warnings as errors" OFF)
+option(VBI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes)
+if(VBI_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(VBI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_definitions(_DEFAULT_SOURCE)
+
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+find_library(MATH_LIBRARY m REQUIRED)
+find_package(Threads REQUIRED)
+
+# The library: one object list per module, one static archive.
+add_library(vbi STATIC)
+add_library(vbi::vbi ALIAS vbi)
+target_include_directories(vbi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vbi PUBLIC
+  SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial
+  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  PkgConfig::INIH PkgConfig::CJSON Threads::Threads ${MATH_LIBRARY})
+
+add_subdirectory(src/common)
+add_subdirectory(src/case)
+add_subdirectory(src/model)
+add_subdirectory(src/solver)
+add_subdirectory(src/output)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/CMakeLists.txt)
+  add_subdirectory(src/render)
+endif()
+add_subdirectory(src/cli)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

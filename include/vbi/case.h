@@ -1,0 +1,138 @@
+/* vbi/case.h: a crossing described by a case file.
+ *
+ * A case is plain data: the bridge, the vehicle, its motion, the physics
+ * switches, solver and output settings, and the render settings. It is read
+ * from an INI file (libinih), amended by "section.key=value" overrides, and
+ * validated once; after that every other module treats it as read-only.
+ *
+ *     vbi_case c;
+ *     char err[VBI_ERRMSG_SIZE];
+ *     vbi_case_defaults(&c);                       // the paper's values
+ *     if (vbi_case_load(&c, "cases/paper.ini", err, sizeof err) ||
+ *         vbi_case_set(&c, "motion.a=-6", err, sizeof err) ||
+ *         vbi_case_validate(&c, err, sizeof err)) { puts(err); }
+ *
+ * Every key is optional; units are SI. The keys, their defaults and ranges
+ * are listed in README.md (and by `vbi keys`). */
+#ifndef VBI_CASE_H
+#define VBI_CASE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "vbi/status.h"
+
+#define VBI_MAX_MODES 500
+#define VBI_MAX_PROBES 32
+#define VBI_MAX_KEYS 96
+#define VBI_TITLE_SIZE 128
+#define VBI_PATH_SIZE 512
+
+typedef struct vbi_bridge {
+    double span;          /* L, m */
+    double mass;          /* m, kg/m */
+    double EI;            /* flexural stiffness, N m^2 */
+    double damping;       /* c, distributed viscous damping, N s/m^2 */
+    double damping_ratio; /* zeta, modal damping ratio applied to every mode */
+    int modes;            /* N, number of sine modes */
+} vbi_bridge;
+
+typedef struct vbi_vehicle {
+    double body_mass;     /* m_b, kg */
+    double pitch_inertia; /* I, kg m^2 */
+    double axle_spacing;  /* lambda, m */
+    double cg_to_rear;    /* d_r, m; NAN means half the axle spacing */
+    double cg_height;     /* h, m, above the deck */
+    double rear_axle_mass, front_axle_mass;                     /* kg */
+    double rear_tyre_stiffness, front_tyre_stiffness;           /* N/m */
+    double rear_tyre_damping, front_tyre_damping;               /* N s/m */
+    double rear_suspension_stiffness, front_suspension_stiffness; /* N/m */
+    double rear_suspension_damping, front_suspension_damping;     /* N s/m */
+} vbi_vehicle;
+
+typedef struct vbi_motion {
+    double v0;          /* speed at t = 0, m/s */
+    double a;           /* uniform acceleration, m/s^2 (negative: braking) */
+    double front_start; /* x of the front axle at t = 0, m */
+    double t_end;       /* s; NAN means the default end of MODEL.md */
+} vbi_motion;
+
+typedef struct vbi_physics {
+    bool slope_traction;  /* the F_i Y'(x_i) terms */
+    bool convective_term; /* v Y'(x_i) in the road rate */
+    double gravity;       /* g, m/s^2 */
+} vbi_physics;
+
+typedef enum vbi_method { VBI_METHOD_ERK = 0, VBI_METHOD_BDF = 1 } vbi_method;
+
+typedef struct vbi_solver_settings {
+    vbi_method method;
+    double rtol, atol;
+    long max_steps; /* a run taking more internal steps fails */
+} vbi_solver_settings;
+
+typedef struct vbi_output_settings {
+    double step;                   /* sampling interval of history.csv, s */
+    int n_probes;                  /* extra deflection points */
+    double probes[VBI_MAX_PROBES]; /* as fractions of the span */
+} vbi_output_settings;
+
+typedef enum vbi_backend {
+    VBI_BACKEND_AUTO = 0,
+    VBI_BACKEND_OSMESA = 1,
+    VBI_BACKEND_EGL = 2
+} vbi_backend;
+
+typedef enum vbi_antialias { VBI_AA_ANALYTIC = 0, VBI_AA_MSAA = 1 } vbi_antialias;
+
+typedef struct vbi_render_settings {
+    vbi_backend backend;
+    int width, height;    /* frame size, px */
+    double fps;           /* frames per second of the animation */
+    double time_scale;    /* simulated seconds per animation second */
+    double exaggeration;  /* deflection and pitch factor; NAN means auto */
+    vbi_antialias antialias;
+    bool force_arrows;    /* draw contact-force arrows */
+} vbi_render_settings;
+
+typedef struct vbi_case {
+    char title[VBI_TITLE_SIZE];
+    vbi_bridge bridge;
+    vbi_vehicle vehicle;
+    vbi_motion motion;
+    vbi_physics physics;
+    vbi_solver_settings solver;
+    vbi_output_settings output;
+    vbi_render_settings render;
+
+    /* Where each key got its value, for messages: the file and line, or
+     * "--set" with line 0; keys never set keep line -1 (the default). */
+    char source[VBI_PATH_SIZE];
+    int key_line[VBI_MAX_KEYS];
+    bool key_from_override[VBI_MAX_KEYS];
+} vbi_case;
+
+/* Fills c with the paper's parameters (MODEL.md) and the documented defaults. */
+void vbi_case_defaults(vbi_case *c);
+
+/* Reads an INI case file over the current values of c. Unknown sections or
+ * keys and malformed values fail with "FILE:LINE: section.key ...". */
+vbi_status vbi_case_load(vbi_case *c, const char *path, char *err, size_t errsz);
+
+/* Applies one "section.key=value" override (as given to --set). */
+vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t errsz);
+
+/* Checks ranges and the relations between keys; the message names the key,
+ * where its value came from and what is allowed. */
+vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz);
+
+/* The documented keys, for help text and tests: for i = 0, 1, ... fills the
+ * key's section, name, unit and description and returns true; false past the
+ * last key. */
+bool vbi_case_key_info(int i, const char **section, const char **name, const char **unit,
+                       const char **help);
+
+/* Writes the value of key "section.key" as text (as a case file would hold it). */
+vbi_status vbi_case_get(const vbi_case *c, const char *name, char *out, size_t outsz);
+
+#endif

@@ -1,0 +1,35 @@
+/* vbi/io.h: files that appear only when complete.
+ *
+ * Every output file is written under "<path>.partial" and renamed over
+ * <path> when it is whole, so a crash or an error never leaves a
+ * half-written file that looks finished. */
+#ifndef VBI_IO_H
+#define VBI_IO_H
+
+#include <stdio.h>
+
+#include "vbi/status.h"
+
+typedef struct vbi_atomic_file {
+    FILE *f;
+    char path[1024];
+    char partial_path[1040];
+} vbi_atomic_file;
+
+/* Opens "<path>.partial" for writing (binary). */
+vbi_status vbi_atomic_open(vbi_atomic_file *af, const char *path, char *err, size_t errsz);
+
+/* Flushes, closes and renames into place; on any failure removes the partial file. */
+vbi_status vbi_atomic_commit(vbi_atomic_file *af, char *err, size_t errsz);
+
+/* Closes and removes the partial file (after an error elsewhere). */
+void vbi_atomic_abandon(vbi_atomic_file *af);
+
+/* Creates a directory and its parents (as mkdir -p). */
+vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz);
+
+/* Writes path_out = dir + "/" + name, failing if it does not fit. */
+vbi_status vbi_join_path(char *out, size_t outsz, const char *dir, const char *name,
+                         char *err, size_t errsz);
+
+#endif

@@ -1,0 +1,29 @@
+/* vbi/output.h: time histories and run summaries on disk.
+ *
+ * history.csv is streamed row by row from a sampler callback, so memory does
+ * not grow with the length of a run; summary.json is written once at the end.
+ * Both are written under a temporary name and renamed when complete. */
+#ifndef VBI_OUTPUT_H
+#define VBI_OUTPUT_H
+
+#include <stdbool.h>
+
+#include "vbi/solver.h"
+
+typedef struct vbi_history_writer vbi_history_writer;
+
+/* Opens path (as path.partial) and writes the header row for model m. */
+vbi_status vbi_history_open(vbi_history_writer **w, const char *path, const vbi_model *m,
+                            char *err, size_t errsz);
+
+/* A vbi_sample_fn: appends one row. user is the vbi_history_writer. */
+int vbi_history_row(void *user, const vbi_sample *s, char *msg, size_t msgsz);
+
+/* Renames the file into place if commit, else removes it; frees w. */
+vbi_status vbi_history_close(vbi_history_writer *w, bool commit, char *err, size_t errsz);
+
+/* Writes summary.json: peak, DAF, frequencies, contact forces, solver statistics. */
+vbi_status vbi_summary_write(const char *path, const vbi_case *c, const vbi_model *m,
+                             const vbi_run_result *r, char *err, size_t errsz);
+
+#endif

@@ -1,0 +1,75 @@
+/* vbi/solver.h: integrate one crossing with SUNDIALS and sample it.
+ *
+ * The run is split into segments at the axle entries, exits and the stop
+ * (the right-hand side is discontinuous there); ARKODE's explicit
+ * Runge-Kutta (ERKStep, Dormand-Prince 5(4)) or CVODE's BDF integrates each
+ * one. Samplers receive the state at a regular grid of times taken from the
+ * integrator's dense output, so a history writer, a frame renderer or a
+ * user's callback see the same solution without storing the whole run.
+ *
+ *     vbi_sampler s = { .step = 0.005, .fn = my_row, .user = my_file };
+ *     vbi_run_result r;
+ *     if (vbi_simulate(&model, &s, 1, &r, err, sizeof err)) ...  */
+#ifndef VBI_SOLVER_H
+#define VBI_SOLVER_H
+
+#include <stdbool.h>
+
+#include "vbi/model.h"
+
+/* The state at one time, as handed to a sampler. Pointers are valid only
+ * during the callback. */
+typedef struct vbi_sample {
+    double t;
+    vbi_kinematics kin;         /* axle positions, speed, acceleration */
+    double w_mid;               /* mid-span deflection Y(L/2), m */
+    double u[VBI_AXLES];        /* axle displacements u_r, u_f */
+    double u_body, theta;       /* body bounce and pitch */
+    double road[VBI_AXLES];     /* deck displacement under each axle r_i */
+    double contact_force[VBI_AXLES]; /* P_r, P_f, N */
+    bool on_bridge[VBI_AXLES];
+    int modes;
+    const double *q, *q_rate;   /* modal coordinates and their rates */
+    int n_probes;
+    const double *w_probe;      /* deflection at each probe point */
+    const double *state;        /* the whole state vector (vbi/model.h) */
+} vbi_sample;
+
+/* Called at t0, t0 + step, ... up to t_end, and at t_end itself. A non-zero
+ * return stops the run (vbi_simulate then returns VBI_ERR_IO with msg). */
+typedef int (*vbi_sample_fn)(void *user, const vbi_sample *s, char *msg, size_t msgsz);
+
+typedef struct vbi_sampler {
+    double t0, step;
+    vbi_sample_fn fn;
+    void *user;
+} vbi_sampler;
+
+typedef struct vbi_run_result {
+    double t_end;
+    double t_stop;             /* NAN if the vehicle does not stop within the run */
+    double w_mid_max, t_at_max; /* located to solver accuracy between steps */
+    double w_mid_min, t_at_min;
+    double contact_force_min[VBI_AXLES];
+    double t_contact_force_min[VBI_AXLES];
+    bool lift_off;             /* a contact force went negative */
+    double w_static_max;       /* vbi_static_midspan_max */
+    double daf;                /* w_mid_max / w_static_max */
+    long steps, rhs_evals, error_test_failures, segments;
+    long jacobian_evals;       /* BDF only */
+    double wall_time;          /* s, of the integration and sampling */
+} vbi_run_result;
+
+/* Integrates the crossing described by m from the zero state (MODEL.md's
+ * initial state) to m->t_end. Returns VBI_ERR_SOLVER with the time and the
+ * integrator's reason when it fails. */
+vbi_status vbi_simulate(const vbi_model *m, vbi_method method, double rtol, double atol,
+                        long max_steps, const vbi_sampler *samplers, int n_samplers,
+                        vbi_run_result *result, char *err, size_t errsz);
+
+/* The solver settings of a case, for vbi_simulate. */
+vbi_status vbi_simulate_case(const vbi_case *c, const vbi_model *m,
+                             const vbi_sampler *samplers, int n_samplers,
+                             vbi_run_result *result, char *err, size_t errsz);
+
+#endif

@@ -1,0 +1,1 @@
+target_sources(vbi PRIVATE case_file.c validate.c)

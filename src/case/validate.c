@@ -1,0 +1,109 @@
+/* Case validation: the ranges of the key table and the relations between keys.
+ * Every message names the key, where its value came from and what is allowed. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "case/case_keys.h"
+#include "vbi/case.h"
+
+/* "cases/x.ini:12", "--set" or "default", for the key at idx. */
+static const char *origin(const vbi_case *c, int idx, char *buf, size_t bufsz)
+{
+    if (idx < 0 || c->key_line[idx] < 0) return "default";
+    if (c->key_from_override[idx]) return "--set";
+    snprintf(buf, bufsz, "%s:%d", c->source, c->key_line[idx]);
+    return buf;
+}
+
+static vbi_status key_error(const vbi_case *c, const char *section, const char *name,
+                            char *err, size_t errsz, double value, const char *allowed)
+{
+    char where[VBI_PATH_SIZE + 16];
+    int idx = case_key_find(section, name);
+    char valbuf[64];
+    if (isnan(value)) snprintf(valbuf, sizeof valbuf, "auto");
+    else snprintf(valbuf, sizeof valbuf, "%g", value);
+    return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s.%s = %s: %s",
+                    origin(c, idx, where, sizeof where), section, name, valbuf, allowed);
+}
+
+static bool in_range(const key_def *k, double v)
+{
+    if ((k->range & RANGE_LO) && !(v >= k->lo)) return false;
+    if ((k->range & RANGE_LO_OPEN) && !(v > k->lo)) return false;
+    if ((k->range & RANGE_HI) && !(v <= k->hi)) return false;
+    if ((k->range & RANGE_HI_OPEN) && !(v < k->hi)) return false;
+    return true;
+}
+
+static void range_text(const key_def *k, char *buf, size_t bufsz)
+{
+    const char *lo = (k->range & RANGE_LO) ? ">= " : (k->range & RANGE_LO_OPEN) ? "> " : NULL;
+    const char *hi = (k->range & RANGE_HI) ? "<= " : (k->range & RANGE_HI_OPEN) ? "< " : NULL;
+    if (lo && hi)
+        snprintf(buf, bufsz, "must be %s%g and %s%g%s%s", lo, k->lo, hi, k->hi,
+                 *k->unit ? " " : "", k->unit);
+    else if (lo)
+        snprintf(buf, bufsz, "must be %s%g%s%s", lo, k->lo, *k->unit ? " " : "", k->unit);
+    else
+        snprintf(buf, bufsz, "must be %s%g%s%s", hi, k->hi, *k->unit ? " " : "", k->unit);
+}
+
+static vbi_status check_ranges(const vbi_case *c, char *err, size_t errsz)
+{
+    int n;
+    const key_def *table = case_key_table(&n);
+    for (int i = 0; i < n; i++) {
+        const key_def *k = &table[i];
+        if (k->range == RANGE_NONE) continue;
+        const char *field = (const char *)c + k->offset;
+        char allowed[128];
+        range_text(k, allowed, sizeof allowed);
+        if (k->type == KEY_LIST) {
+            for (int j = 0; j < c->output.n_probes; j++)
+                if (!in_range(k, c->output.probes[j]))
+                    return key_error(c, k->section, k->name, err, errsz, c->output.probes[j],
+                                     allowed);
+            continue;
+        }
+        double v;
+        switch (k->type) {
+        case KEY_DOUBLE: v = *(const double *)field; break;
+        case KEY_AUTO_DOUBLE:
+            v = *(const double *)field;
+            if (isnan(v)) continue; /* auto */
+            break;
+        case KEY_INT: v = *(const int *)field; break;
+        case KEY_LONG: v = (double)*(const long *)field; break;
+        default: continue;
+        }
+        if (!isfinite(v))
+            return key_error(c, k->section, k->name, err, errsz, v, "must be finite");
+        if (!in_range(k, v)) return key_error(c, k->section, k->name, err, errsz, v, allowed);
+    }
+    return VBI_OK;
+}
+
+vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz)
+{
+    vbi_status st = check_ranges(c, err, errsz);
+    if (st) return st;
+
+    const vbi_vehicle *veh = &c->vehicle;
+    if (!isnan(veh->cg_to_rear) && veh->cg_to_rear > veh->axle_spacing) {
+        char allowed[128];
+        snprintf(allowed, sizeof allowed, "must lie in [0, vehicle.axle_spacing] = [0, %g] m",
+                 veh->axle_spacing);
+        return key_error(c, "vehicle", "cg_to_rear", err, errsz, veh->cg_to_rear, allowed);
+    }
+
+    const vbi_motion *mo = &c->motion;
+    if (mo->v0 == 0.0 && mo->a < 0.0)
+        return key_error(c, "motion", "a", err, errsz, mo->a,
+                         "a vehicle at rest (motion.v0 = 0) cannot brake; use a >= 0");
+    if (mo->v0 == 0.0 && mo->a == 0.0 && isnan(mo->t_end))
+        return key_error(c, "motion", "t_end", err, errsz, NAN,
+                         "a parked vehicle (motion.v0 = motion.a = 0) needs an explicit t_end");
+    return VBI_OK;
+}

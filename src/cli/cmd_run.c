@@ -1,0 +1,70 @@
+/* vbi run CASE -o DIR: history.csv and summary.json for one crossing. */
+#include <math.h>
+#include <stdio.h>
+
+#include "cli/commands.h"
+#include "vbi/io.h"
+#include "vbi/output.h"
+#include "vbi/solver.h"
+
+static const char usage[] =
+    "usage: vbi run CASE -o DIR [--set section.key=value]... [--quiet]\n"
+    "  Simulates the crossing of CASE (an INI file; see 'vbi keys') and writes\n"
+    "  DIR/history.csv (one row per output.step) and DIR/summary.json.\n"
+    "  --set overrides a key after the file is read (repeatable).\n"
+    "  Exit status: 0 ok, 1 bad input, 2 solver failure, 3 file error.\n";
+
+static void print_summary(const vbi_case *c, const vbi_model *m, const vbi_run_result *r,
+                          const char *dir)
+{
+    printf("%s: %s, %d mode%s, v0 = %g m/s, a = %g m/s^2\n", c->title, c->source, m->modes,
+           m->modes == 1 ? "" : "s", m->v0, m->a);
+    printf("  natural frequencies:");
+    for (int n = 0; n < m->modes && n < 5; n++) printf(" %.4g", m->omega[n] / (2.0 * M_PI));
+    printf("%s Hz\n", m->modes > 5 ? " ..." : "");
+    printf("  peak mid-span deflection %.6g mm at t = %.6g s (static %.6g mm, DAF %.5f)\n",
+           1e3 * r->w_mid_max, r->t_at_max, 1e3 * r->w_static_max, r->daf);
+    if (isfinite(r->t_stop)) printf("  vehicle stops at t = %.6g s\n", r->t_stop);
+    printf("  minimum contact force: rear %.6g kN, front %.6g kN%s\n",
+           1e-3 * r->contact_force_min[VBI_REAR], 1e-3 * r->contact_force_min[VBI_FRONT],
+           r->lift_off ? "  (LIFT-OFF: a wheel would leave the deck)" : "");
+    printf("  %ld steps, %ld rhs evaluations, %.3g ms; run ends at t = %.6g s\n", r->steps,
+           r->rhs_evals, 1e3 * r->wall_time, r->t_end);
+    printf("  wrote %s/history.csv, %s/summary.json\n", dir, dir);
+}
+
+int cmd_run(int argc, char **argv)
+{
+    cli_case_args args;
+    int rc = cli_parse_case_args(argc, argv, &args, usage, NULL, NULL);
+    if (rc) return rc < 0 ? 0 : 1;
+
+    char err[VBI_ERRMSG_SIZE];
+    vbi_case c;
+    vbi_model m;
+    vbi_status st = cli_load_case(&args, &c, err, sizeof err);
+    if (st == VBI_OK) st = vbi_model_init(&m, &c, err, sizeof err);
+    if (st == VBI_OK) st = vbi_make_dirs(args.out_dir, err, sizeof err);
+    char history_path[1024], summary_path[1024];
+    if (st == VBI_OK) st = vbi_join_path(history_path, sizeof history_path, args.out_dir,
+                                         "history.csv", err, sizeof err);
+    if (st == VBI_OK) st = vbi_join_path(summary_path, sizeof summary_path, args.out_dir,
+                                         "summary.json", err, sizeof err);
+    vbi_history_writer *history = NULL;
+    if (st == VBI_OK) st = vbi_history_open(&history, history_path, &m, err, sizeof err);
+    vbi_run_result result;
+    if (st == VBI_OK) {
+        vbi_sampler rows = {.t0 = 0.0, .step = c.output.step, .fn = vbi_history_row,
+                            .user = history};
+        st = vbi_simulate_case(&c, &m, &rows, 1, &result, err, sizeof err);
+        vbi_status close_st = vbi_history_close(history, st == VBI_OK, err, sizeof err);
+        if (st == VBI_OK) st = close_st;
+    }
+    if (st == VBI_OK) st = vbi_summary_write(summary_path, &c, &m, &result, err, sizeof err);
+    if (st != VBI_OK) {
+        fprintf(stderr, "vbi run: %s\n", err);
+        return cli_exit_code(st);
+    }
+    if (!args.quiet) print_summary(&c, &m, &result, args.out_dir);
+    return 0;
+}

@@ -1,0 +1,37 @@
+/* vbi: vehicle-bridge interaction at uniformly variable speed.
+ * The command line: parse the subcommand, hand over, return its exit status. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli/commands.h"
+
+typedef struct command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} command;
+
+static const command commands[] = {
+    {"run", cmd_run, "simulate a crossing: history.csv and summary.json"},
+    {"keys", cmd_keys, "list every case-file key with its unit and meaning"},
+};
+
+static void usage(FILE *out)
+{
+    fputs("usage: vbi COMMAND [ARGS]\n\ncommands:\n", out);
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(out, "  %-8s %s\n", commands[i].name, commands[i].summary);
+    fputs("\n'vbi COMMAND --help' describes one command.\n", out);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) { usage(stderr); return 1; }
+    if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) { usage(stdout); return 0; }
+    if (strcmp(argv[1], "--version") == 0) { puts("vbi " VBI_VERSION); return 0; }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(argv[1], commands[i].name) == 0) return commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "vbi: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return 1;
+}

@@ -1,0 +1,1 @@
+target_sources(vbi PRIVATE status.c atomic_file.c)

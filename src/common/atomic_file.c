@@ -1,0 +1,78 @@
+/* Output files written under a temporary name and renamed when complete. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "vbi/io.h"
+
+vbi_status vbi_atomic_open(vbi_atomic_file *af, const char *path, char *err, size_t errsz)
+{
+    af->f = NULL;
+    if (snprintf(af->path, sizeof af->path, "%s", path) >= (int)sizeof af->path)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "output path too long: '%s'", path);
+    snprintf(af->partial_path, sizeof af->partial_path, "%s.partial", path);
+    af->f = fopen(af->partial_path, "wb");
+    if (!af->f)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s': %s", af->partial_path,
+                        strerror(errno));
+    return VBI_OK;
+}
+
+vbi_status vbi_atomic_commit(vbi_atomic_file *af, char *err, size_t errsz)
+{
+    if (!af->f) return vbi_fail(err, errsz, VBI_ERR_IO, "'%s' is not open", af->path);
+    int bad = ferror(af->f);
+    int closed = fclose(af->f);
+    af->f = NULL;
+    if (bad || closed != 0) {
+        remove(af->partial_path);
+        return vbi_fail(err, errsz, VBI_ERR_IO, "error writing '%s'", af->partial_path);
+    }
+    if (rename(af->partial_path, af->path) != 0) {
+        int e = errno;
+        remove(af->partial_path);
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot rename '%s' to '%s': %s",
+                        af->partial_path, af->path, strerror(e));
+    }
+    return VBI_OK;
+}
+
+void vbi_atomic_abandon(vbi_atomic_file *af)
+{
+    if (af->f) {
+        fclose(af->f);
+        af->f = NULL;
+        remove(af->partial_path);
+    }
+}
+
+vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz)
+{
+    char buf[1024];
+    size_t n = strlen(path);
+    if (n == 0 || n >= sizeof buf)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "bad output directory '%s'", path);
+    memcpy(buf, path, n + 1);
+    for (size_t i = 1; i <= n; i++) {
+        if (buf[i] != '/' && buf[i] != '\0') continue;
+        char saved = buf[i];
+        buf[i] = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return vbi_fail(err, errsz, VBI_ERR_IO, "cannot create directory '%s': %s", buf,
+                            strerror(errno));
+        buf[i] = saved;
+    }
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))
+        return vbi_fail(err, errsz, VBI_ERR_IO, "'%s' is not a directory", path);
+    return VBI_OK;
+}
+
+vbi_status vbi_join_path(char *out, size_t outsz, const char *dir, const char *name,
+                         char *err, size_t errsz)
+{
+    if (snprintf(out, outsz, "%s/%s", dir, name) >= (int)outsz)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "path too long: '%s/%s'", dir, name);
+    return VBI_OK;
+}

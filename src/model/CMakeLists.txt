@@ -1,0 +1,1 @@
+target_sources(vbi PRIVATE motion.c model.c coupled_rhs.c static_reference.c)

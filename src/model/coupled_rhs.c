@@ -1,0 +1,135 @@
+/* MODEL.md's equations of motion, and nothing else. */
+#include <math.h>
+
+#include "vbi/model.h"
+
+/* Segment-fixed speed and acceleration: inside a moving segment the formulas
+ * hold even a rounding error past the stop time, so each step stays smooth. */
+static void segment_motion(const vbi_model *m, const vbi_segment *seg, double t, double *x_front,
+                           double *v, double *a)
+{
+    if (seg->moving) {
+        *x_front = m->front_start + m->v0 * t + 0.5 * m->a * t * t;
+        *v = m->v0 + m->a * t;
+        *a = m->a;
+    } else {
+        vbi_kinematics k = vbi_model_kinematics(m, m->t_stop);
+        *x_front = k.x[VBI_FRONT];
+        *v = 0.0;
+        *a = 0.0;
+    }
+}
+
+/* Mode shapes sin(n pi x / L) and slopes (n pi / L) cos(n pi x / L) for
+ * n = 1..N, by the Chebyshev recurrence (one sin and cos per axle). */
+static void mode_shapes(const vbi_model *m, double x, double *phi, double *slope)
+{
+    double k = M_PI / m->span;
+    double s1 = sin(k * x), c1 = cos(k * x);
+    double s_prev = 0.0, c_prev = 1.0, s = s1, c = c1;
+    for (int n = 1; n <= m->modes; n++) {
+        phi[n - 1] = s;
+        slope[n - 1] = n * k * c;
+        double s_next = 2.0 * c1 * s - s_prev;
+        double c_next = 2.0 * c1 * c - c_prev;
+        s_prev = s;
+        c_prev = c;
+        s = s_next;
+        c = c_next;
+    }
+}
+
+/* Fills the axle states; phi[axle] receives the mode shapes at on-span axles. */
+static void axle_states_with_shapes(const vbi_model *m, const vbi_segment *seg, double t,
+                                    const double *y, vbi_axle_state ax[VBI_AXLES],
+                                    double phi[VBI_AXLES][VBI_MAX_MODES])
+{
+    const int N = m->modes;
+    const double *q = y + 2 * VBI_VEHICLE_DOFS, *q_rate = q + N;
+    const double u_body = y[2], theta = y[3], u_body_rate = y[6], theta_rate = y[7];
+    double x_front, v, a;
+    segment_motion(m, seg, t, &x_front, &v, &a);
+
+    for (int i = 0; i < VBI_AXLES; i++) {
+        vbi_axle_state *s = &ax[i];
+        s->x = i == VBI_FRONT ? x_front : x_front - m->axle_spacing;
+        s->on_bridge = seg->on_bridge[i];
+        s->road = s->road_rate = s->deck_slope = 0.0;
+        if (s->on_bridge) {
+            double slope_shape[VBI_MAX_MODES];
+            mode_shapes(m, s->x, phi[i], slope_shape);
+            double Y = 0.0, Y_rate = 0.0, Y_slope = 0.0;
+            for (int n = 0; n < N; n++) {
+                Y += phi[i][n] * q[n];
+                Y_rate += phi[i][n] * q_rate[n];
+                Y_slope += slope_shape[n] * q[n];
+            }
+            s->road = Y;
+            s->road_rate = Y_rate + (m->convective_term ? v * Y_slope : 0.0);
+            s->deck_slope = Y_slope;
+        }
+        /* body point above the axle: z_r = u_b - d_r theta, z_f = u_b + d_f theta */
+        double lever = i == VBI_FRONT ? m->cg_distance[VBI_FRONT] : -m->cg_distance[VBI_REAR];
+        double z = u_body + lever * theta, z_rate = u_body_rate + lever * theta_rate;
+        double u = y[i], u_rate = y[4 + i];
+        s->suspension_force =
+            m->suspension_stiffness[i] * (z - u) + m->suspension_damping[i] * (z_rate - u_rate);
+        s->tyre_force =
+            m->tyre_stiffness[i] * (u - s->road) + m->tyre_damping[i] * (u_rate - s->road_rate);
+        s->traction = m->static_load[i] / m->gravity * a;
+        double vertical_traction = m->slope_traction ? s->traction * s->deck_slope : 0.0;
+        s->contact_force = m->static_load[i] + s->tyre_force - vertical_traction;
+    }
+}
+
+void vbi_axle_states(const vbi_model *m, const vbi_segment *seg, double t, const double *y,
+                     vbi_axle_state axles[VBI_AXLES])
+{
+    double phi[VBI_AXLES][VBI_MAX_MODES];
+    axle_states_with_shapes(m, seg, t, y, axles, phi);
+}
+
+void vbi_coupled_rhs(const vbi_model *m, const vbi_segment *seg, double t, const double *y,
+                     double *ydot)
+{
+    const int N = m->modes;
+    double phi[VBI_AXLES][VBI_MAX_MODES];
+    vbi_axle_state ax[VBI_AXLES];
+    axle_states_with_shapes(m, seg, t, y, ax, phi);
+
+    /* vehicle: m_i u_i'' = S_i - T_i + F_i Y'(x_i); body bounce and pitch */
+    for (int i = 0; i < VBI_VEHICLE_DOFS; i++) ydot[i] = y[VBI_VEHICLE_DOFS + i];
+    for (int i = 0; i < VBI_AXLES; i++) {
+        double vertical_traction = m->slope_traction ? ax[i].traction * ax[i].deck_slope : 0.0;
+        ydot[4 + i] = (ax[i].suspension_force - ax[i].tyre_force + vertical_traction) / m->axle_mass[i];
+    }
+    double a = seg->moving ? m->a : 0.0;
+    const double S_r = ax[VBI_REAR].suspension_force, S_f = ax[VBI_FRONT].suspension_force;
+    ydot[6] = (-S_r - S_f) / m->body_mass;
+    ydot[7] = (m->cg_distance[VBI_REAR] * S_r - m->cg_distance[VBI_FRONT] * S_f -
+               m->body_mass * a * m->cg_height) / m->pitch_inertia;
+
+    /* beam: q_n'' + (c/m + 2 zeta w_n) q_n' + w_n^2 q_n = 2/(mL) sum P_i phi_n(x_i) */
+    const double *q = y + 2 * VBI_VEHICLE_DOFS, *q_rate = q + N;
+    double *q_dot = ydot + 2 * VBI_VEHICLE_DOFS, *q_acc = q_dot + N;
+    double load[VBI_AXLES] = {0.0, 0.0};
+    for (int i = 0; i < VBI_AXLES; i++)
+        if (ax[i].on_bridge) load[i] = m->modal_load * ax[i].contact_force;
+    for (int n = 0; n < N; n++) {
+        double force = 0.0;
+        for (int i = 0; i < VBI_AXLES; i++)
+            if (ax[i].on_bridge) force += load[i] * phi[i][n];
+        q_dot[n] = q_rate[n];
+        q_acc[n] = force - m->modal_damping[n] * q_rate[n] - m->omega[n] * m->omega[n] * q[n];
+    }
+}
+
+double vbi_beam_deflection(const vbi_model *m, const double *q, double x)
+{
+    if (x < 0.0 || x > m->span) return 0.0;
+    double phi[VBI_MAX_MODES], slope[VBI_MAX_MODES];
+    mode_shapes(m, x, phi, slope);
+    double Y = 0.0;
+    for (int n = 0; n < m->modes; n++) Y += phi[n] * q[n];
+    return Y;
+}

@@ -1,0 +1,159 @@
+/* Deriving the read-only model from a validated case: frequencies, static
+ * axle loads, event times and the end of the run. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/motion.h"
+#include "vbi/model.h"
+
+/* Rows of history a run may produce; bounds the output before it is written. */
+#define MAX_SAMPLES 50000000.0
+
+static void derive_bridge(vbi_model *m, const vbi_bridge *b)
+{
+    m->span = b->span;
+    m->mass = b->mass;
+    m->EI = b->EI;
+    m->modes = b->modes;
+    m->modal_load = 2.0 / (b->mass * b->span);
+    for (int n = 1; n <= b->modes; n++) {
+        double k = n * M_PI / b->span;
+        m->omega[n - 1] = k * k * sqrt(b->EI / b->mass);
+        m->modal_damping[n - 1] = b->damping / b->mass + 2.0 * b->damping_ratio * m->omega[n - 1];
+    }
+}
+
+static void derive_vehicle(vbi_model *m, const vbi_vehicle *v, double g)
+{
+    m->body_mass = v->body_mass;
+    m->pitch_inertia = v->pitch_inertia;
+    m->axle_spacing = v->axle_spacing;
+    m->cg_height = v->cg_height;
+    double d_r = isnan(v->cg_to_rear) ? 0.5 * v->axle_spacing : v->cg_to_rear;
+    m->cg_distance[VBI_REAR] = d_r;
+    m->cg_distance[VBI_FRONT] = v->axle_spacing - d_r;
+    m->axle_mass[VBI_REAR] = v->rear_axle_mass;
+    m->axle_mass[VBI_FRONT] = v->front_axle_mass;
+    m->tyre_stiffness[VBI_REAR] = v->rear_tyre_stiffness;
+    m->tyre_stiffness[VBI_FRONT] = v->front_tyre_stiffness;
+    m->tyre_damping[VBI_REAR] = v->rear_tyre_damping;
+    m->tyre_damping[VBI_FRONT] = v->front_tyre_damping;
+    m->suspension_stiffness[VBI_REAR] = v->rear_suspension_stiffness;
+    m->suspension_stiffness[VBI_FRONT] = v->front_suspension_stiffness;
+    m->suspension_damping[VBI_REAR] = v->rear_suspension_damping;
+    m->suspension_damping[VBI_FRONT] = v->front_suspension_damping;
+    /* the body's weight splits by lever rule: the rear carries d_f / lambda */
+    m->static_load[VBI_REAR] =
+        (v->rear_axle_mass + v->body_mass * m->cg_distance[VBI_FRONT] / v->axle_spacing) * g;
+    m->static_load[VBI_FRONT] =
+        (v->front_axle_mass + v->body_mass * m->cg_distance[VBI_REAR] / v->axle_spacing) * g;
+}
+
+static int compare_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Axle entries and exits and the stop that fall inside (0, t_end). */
+static void collect_events(vbi_model *m)
+{
+    double candidates[VBI_MAX_EVENTS];
+    int n = 0;
+    for (int axle = 0; axle < VBI_AXLES; axle++) {
+        double offset = axle == VBI_REAR ? m->axle_spacing : 0.0;
+        double x0 = m->front_start - offset;
+        candidates[n++] = vbi_time_to_travel(m, 0.0 - x0);     /* entry */
+        candidates[n++] = vbi_time_to_travel(m, m->span - x0); /* exit */
+    }
+    candidates[n++] = m->t_stop;
+    m->n_events = 0;
+    qsort(candidates, (size_t)n, sizeof candidates[0], compare_double);
+    for (int i = 0; i < n; i++) {
+        double t = candidates[i];
+        if (!(t > 0.0 && t < m->t_end)) continue;
+        if (m->n_events > 0 && t <= m->event_time[m->n_events - 1]) continue;
+        m->event_time[m->n_events++] = t;
+    }
+}
+
+static bool axle_on_span(const vbi_model *m, double x)
+{
+    return x >= 0.0 && x <= m->span;
+}
+
+/* MODEL.md's default end: the rear axle's exit, or three fundamental periods
+ * after a stop with an axle on the span. */
+static vbi_status default_end(vbi_model *m, char *err, size_t errsz)
+{
+    double rear_x0 = m->front_start - m->axle_spacing;
+    double t_exit = vbi_time_to_travel(m, m->span - rear_x0);
+    if (rear_x0 >= m->span)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "motion.front_start = %g: the rear axle starts beyond the span (L = %g m); "
+                        "set motion.t_end to simulate anyway",
+                        m->front_start, m->span);
+    if (isfinite(t_exit)) {
+        m->t_end = t_exit;
+        return VBI_OK;
+    }
+    if (isfinite(m->t_stop)) {
+        vbi_kinematics k = vbi_model_kinematics(m, m->t_stop);
+        if (axle_on_span(m, k.x[VBI_REAR]) || axle_on_span(m, k.x[VBI_FRONT])) {
+            m->t_end = m->t_stop + 3.0 * 2.0 * M_PI / m->omega[0];
+            return VBI_OK;
+        }
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "motion: the vehicle stops at x_front = %g m, before the span "
+                        "(v0 = %g, a = %g); set motion.t_end to simulate anyway",
+                        k.x[VBI_FRONT], m->v0, m->a);
+    }
+    return vbi_fail(err, errsz, VBI_ERR_INPUT, "motion: the vehicle never leaves the span; set motion.t_end");
+}
+
+vbi_status vbi_model_init(vbi_model *m, const vbi_case *c, char *err, size_t errsz)
+{
+    memset(m, 0, sizeof *m);
+    derive_bridge(m, &c->bridge);
+    derive_vehicle(m, &c->vehicle, c->physics.gravity);
+    m->v0 = c->motion.v0;
+    m->a = c->motion.a;
+    m->front_start = c->motion.front_start;
+    m->t_stop = m->a < 0.0 ? -m->v0 / m->a : INFINITY;
+    m->slope_traction = c->physics.slope_traction;
+    m->convective_term = c->physics.convective_term;
+    m->gravity = c->physics.gravity;
+
+    if (isnan(c->motion.t_end)) {
+        vbi_status st = default_end(m, err, errsz);
+        if (st) return st;
+    } else {
+        m->t_end = c->motion.t_end;
+    }
+    if (m->t_end / c->output.step > MAX_SAMPLES)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "output.step = %g s: a run of %g s would write more than %.0f history rows; "
+                        "raise output.step or shorten motion.t_end",
+                        c->output.step, m->t_end, MAX_SAMPLES);
+    collect_events(m);
+
+    m->n_probes = c->output.n_probes;
+    for (int i = 0; i < m->n_probes; i++) m->probe_x[i] = c->output.probes[i] * m->span;
+    return VBI_OK;
+}
+
+int vbi_model_state_size(const vbi_model *m)
+{
+    return 2 * VBI_VEHICLE_DOFS + 2 * m->modes;
+}
+
+vbi_segment vbi_model_segment(const vbi_model *m, double t0, double t1)
+{
+    vbi_segment seg = {.t0 = t0, .t1 = t1};
+    /* the axle set is fixed inside a segment: decide it at the midpoint */
+    vbi_kinematics k = vbi_model_kinematics(m, 0.5 * (t0 + t1));
+    for (int i = 0; i < VBI_AXLES; i++) seg.on_bridge[i] = axle_on_span(m, k.x[i]);
+    seg.moving = !k.stopped;
+    return seg;
+}

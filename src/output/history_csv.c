@@ -1,0 +1,138 @@
+/* history.csv: one row per sample, streamed, written under a temporary name. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vbi/io.h"
+#include "vbi/output.h"
+
+struct vbi_history_writer {
+    vbi_atomic_file file;
+    char buffer[1 << 16];
+    size_t used;
+};
+
+/* Ten significant digits in C-locale scientific notation, trailing zeros
+ * trimmed ("-1.2345e-03"). printf("%.10g") costs about ten times as much and
+ * would dominate a 3-mode run; this uses IEEE arithmetic only, so the text is
+ * the same on every machine. Returns the length written (at most 24). */
+/* v / 10^(e-9) rounded: the ten leading digits when 10^e <= v < 10^(e+1).
+ * Powers up to 1e22 are exact doubles, so dividing by them loses nothing. */
+static uint64_t scaled_mantissa(double v, int e)
+{
+    static const double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    int shift = 9 - e;
+    double scaled;
+    if (shift >= 0 && shift <= 22) scaled = v * pow10[shift];
+    else if (shift < 0 && -shift <= 22) scaled = v / pow10[-shift];
+    else scaled = v * pow(10.0, shift);
+    return (uint64_t)llround(scaled);
+}
+
+static int format_number(double v, char *out)
+{
+    char *p = out;
+    if (v == 0.0) { *p++ = '0'; return 1; }
+    if (!isfinite(v)) return sprintf(out, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+    if (v < 0.0) { *p++ = '-'; v = -v; }
+    int e = (int)floor(log10(v));
+    uint64_t mant = scaled_mantissa(v, e);
+    /* log10 can be off by one next to a power of ten */
+    if (mant >= 10000000000ULL) mant = scaled_mantissa(v, ++e);
+    else if (mant < 1000000000ULL) mant = scaled_mantissa(v, --e);
+    if (mant >= 10000000000ULL) { mant /= 10; e++; } /* 9.9999999995 rounds up */
+    char digits[10];
+    for (int i = 9; i >= 0; i--) { digits[i] = (char)('0' + mant % 10); mant /= 10; }
+    int last = 9;
+    while (last > 0 && digits[last] == '0') last--;
+    *p++ = digits[0];
+    if (last > 0) {
+        *p++ = '.';
+        memcpy(p, digits + 1, (size_t)last);
+        p += last;
+    }
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    int ae = e < 0 ? -e : e;
+    if (ae >= 100) { *p++ = (char)('0' + ae / 100); ae %= 100; }
+    *p++ = (char)('0' + ae / 10);
+    *p++ = (char)('0' + ae % 10);
+    return (int)(p - out);
+}
+
+static void flush_buffer(vbi_history_writer *w)
+{
+    if (w->used) fwrite(w->buffer, 1, w->used, w->file.f);
+    w->used = 0;
+}
+
+static void put_text(vbi_history_writer *w, const char *text, size_t n)
+{
+    if (w->used + n > sizeof w->buffer) flush_buffer(w);
+    memcpy(w->buffer + w->used, text, n);
+    w->used += n;
+}
+
+static void put_number(vbi_history_writer *w, double v, bool first)
+{
+    if (w->used + 32 > sizeof w->buffer) flush_buffer(w);
+    if (!first) w->buffer[w->used++] = ',';
+    w->used += (size_t)format_number(v, w->buffer + w->used);
+}
+
+vbi_status vbi_history_open(vbi_history_writer **out, const char *path, const vbi_model *m,
+                            char *err, size_t errsz)
+{
+    vbi_history_writer *w = malloc(sizeof *w);
+    if (!w) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    w->used = 0;
+    vbi_status st = vbi_atomic_open(&w->file, path, err, errsz);
+    if (st) { free(w); return st; }
+    static const char head[] =
+        "t,x_rear,x_front,v,a,w_mid,u_rear,u_front,u_body,theta,P_rear,P_front";
+    put_text(w, head, sizeof head - 1);
+    char name[48];
+    for (int n = 1; n <= m->modes; n++) {
+        int len = snprintf(name, sizeof name, ",q%d", n);
+        put_text(w, name, (size_t)len);
+    }
+    for (int p = 0; p < m->n_probes; p++) {
+        int len = snprintf(name, sizeof name, ",w_%.6g", m->probe_x[p] / m->span);
+        put_text(w, name, (size_t)len);
+    }
+    put_text(w, "\n", 1);
+    *out = w;
+    return VBI_OK;
+}
+
+int vbi_history_row(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    (void)msg; (void)msgsz;
+    vbi_history_writer *w = user;
+    const double fixed[] = {s->t,          s->kin.x[VBI_REAR], s->kin.x[VBI_FRONT], s->kin.v,
+                            s->kin.a,      s->w_mid,           s->u[VBI_REAR],      s->u[VBI_FRONT],
+                            s->u_body,     s->theta,           s->contact_force[VBI_REAR],
+                            s->contact_force[VBI_FRONT]};
+    for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) put_number(w, fixed[i], i == 0);
+    for (int n = 0; n < s->modes; n++) put_number(w, s->q[n], false);
+    for (int p = 0; p < s->n_probes; p++) put_number(w, s->w_probe[p], false);
+    put_text(w, "\n", 1);
+    return 0;
+}
+
+vbi_status vbi_history_close(vbi_history_writer *w, bool commit, char *err, size_t errsz)
+{
+    vbi_status st = VBI_OK;
+    if (commit) {
+        flush_buffer(w);
+        st = vbi_atomic_commit(&w->file, err, errsz);
+    } else {
+        vbi_atomic_abandon(&w->file);
+    }
+    free(w);
+    return st;
+}

@@ -1,0 +1,82 @@
+/* summary.json: the run's numbers, written with cJSON (which escapes text). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "vbi/io.h"
+#include "vbi/output.h"
+
+static cJSON *number_or_null(double v)
+{
+    return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
+}
+
+static cJSON *axle_pair(double rear, double front)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddItemToObject(o, "rear", number_or_null(rear));
+    cJSON_AddItemToObject(o, "front", number_or_null(front));
+    return o;
+}
+
+static cJSON *build_summary(const vbi_case *c, const vbi_model *m, const vbi_run_result *r)
+{
+    cJSON *root = cJSON_CreateObject();
+    cJSON_AddStringToObject(root, "title", c->title);
+    cJSON_AddStringToObject(root, "case", c->source);
+    cJSON_AddItemToObject(root, "w_mid_max", number_or_null(r->w_mid_max));
+    cJSON_AddItemToObject(root, "t_at_max", number_or_null(r->t_at_max));
+    cJSON_AddItemToObject(root, "w_mid_min", number_or_null(r->w_mid_min));
+    cJSON_AddItemToObject(root, "t_at_min", number_or_null(r->t_at_min));
+    cJSON_AddItemToObject(root, "t_end", number_or_null(r->t_end));
+    cJSON_AddItemToObject(root, "t_stop", number_or_null(r->t_stop));
+
+    cJSON *omega = cJSON_CreateDoubleArray(m->omega, m->modes);
+    cJSON_AddItemToObject(root, "omega", omega);
+    cJSON_AddItemToObject(root, "f1_hz", number_or_null(m->omega[0] / (2.0 * M_PI)));
+    cJSON_AddItemToObject(root, "w_static_max", number_or_null(r->w_static_max));
+    cJSON_AddItemToObject(root, "daf", number_or_null(r->daf));
+    cJSON_AddItemToObject(root, "static_axle_load",
+                          axle_pair(m->static_load[VBI_REAR], m->static_load[VBI_FRONT]));
+    cJSON_AddItemToObject(root, "P_min",
+                          axle_pair(r->contact_force_min[VBI_REAR], r->contact_force_min[VBI_FRONT]));
+    cJSON_AddItemToObject(root, "t_at_P_min", axle_pair(r->t_contact_force_min[VBI_REAR],
+                                                        r->t_contact_force_min[VBI_FRONT]));
+    cJSON_AddBoolToObject(root, "lift_off", r->lift_off);
+    cJSON_AddItemToObject(root, "events", cJSON_CreateDoubleArray(m->event_time, m->n_events));
+
+    cJSON *solver = cJSON_CreateObject();
+    cJSON_AddStringToObject(solver, "method",
+                            c->solver.method == VBI_METHOD_ERK ? "erk (ARKODE Dormand-Prince 5(4))"
+                                                               : "bdf (CVODE)");
+    cJSON_AddNumberToObject(solver, "rtol", c->solver.rtol);
+    cJSON_AddNumberToObject(solver, "atol", c->solver.atol);
+    cJSON_AddNumberToObject(solver, "steps", (double)r->steps);
+    cJSON_AddNumberToObject(solver, "rhs_evals", (double)r->rhs_evals);
+    cJSON_AddNumberToObject(solver, "error_test_failures", (double)r->error_test_failures);
+    cJSON_AddNumberToObject(solver, "jacobian_evals", (double)r->jacobian_evals);
+    cJSON_AddNumberToObject(solver, "segments", (double)r->segments);
+    cJSON_AddItemToObject(root, "solver", solver);
+    cJSON_AddNumberToObject(root, "wall_time_s", r->wall_time);
+    return root;
+}
+
+vbi_status vbi_summary_write(const char *path, const vbi_case *c, const vbi_model *m,
+                             const vbi_run_result *r, char *err, size_t errsz)
+{
+    cJSON *root = build_summary(c, m, r);
+    char *text = root ? cJSON_Print(root) : NULL;
+    cJSON_Delete(root);
+    if (!text) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory writing '%s'", path);
+    vbi_atomic_file af;
+    vbi_status st = vbi_atomic_open(&af, path, err, errsz);
+    if (st == VBI_OK) {
+        fputs(text, af.f);
+        fputc('\n', af.f);
+        st = vbi_atomic_commit(&af, err, errsz);
+    }
+    free(text);
+    return st;
+}

@@ -1,0 +1,1 @@
+target_sources(vbi PRIVATE integrate.c sampling.c)

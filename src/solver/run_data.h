@@ -1,0 +1,69 @@
+/* Per-run data of the solver (the model is read-only beside it), shared by
+ * integrate.c (the SUNDIALS driver) and sampling.c (samples and extrema). */
+#ifndef VBI_SOLVER_RUN_DATA_H
+#define VBI_SOLVER_RUN_DATA_H
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "vbi/solver.h"
+
+typedef struct sampler_state {
+    vbi_sampler sampler;
+    long next;    /* index of the next sample time t0 + next * step */
+    bool done;
+} sampler_state;
+
+/* One extremum tracker of the mid-span deflection (max or min). */
+typedef struct extremum {
+    double value, time;
+    int sign; /* +1: maximum, -1: minimum */
+} extremum;
+
+typedef struct run_data {
+    const vbi_model *m;
+    vbi_method method;
+    vbi_segment seg;
+    int n;                 /* state size */
+
+    SUNContext ctx;
+    void *mem;             /* ERKStep or CVODE memory */
+    N_Vector y, y_interp, f_zero, f_unit, unit;
+    SUNMatrix jac;
+    SUNLinearSolver lin;
+    char solver_msg[512];  /* last message from SUNDIALS' error handler */
+
+    /* shapes at fixed points, precomputed: mid-span and probes */
+    double *mid_shape;     /* [N] */
+    double *probe_shape;   /* [n_probes * N] */
+    double *w_probe;       /* [n_probes] */
+
+    sampler_state *samplers;
+    int n_samplers;
+
+    /* where the last step began: time and mid-span deflection and rate */
+    double t_prev, w_prev, w_rate_prev;
+    extremum peak, trough;
+    long jac_rhs_calls;    /* rhs calls made by our Jacobian, not by the integrator */
+
+    vbi_run_result *result;
+} run_data;
+
+/* Interpolates the state at t within the last step into run->y_interp. */
+int run_interpolate(run_data *run, double t);
+
+/* Mid-span deflection and its rate from a state vector. */
+void run_midspan(const run_data *run, const double *y, double *w, double *w_rate);
+
+/* Sends every sample time in (t_from, t_to] (or [t_from, t_to] if inclusive)
+ * to its sampler; y_end is the state at t_to. */
+vbi_status run_emit_samples(run_data *run, double t_from, double t_to, bool inclusive,
+                            const double *y_end, char *err, size_t errsz);
+
+/* After a step [run->t_prev, t]: updates the peak and trough (refined inside
+ * the step), and the minimum contact forces. */
+void run_track_step(run_data *run, double t, const double *y);
+
+#endif

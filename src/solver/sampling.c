@@ -1,0 +1,154 @@
+/* Samples from the integrator's dense output, and the extrema of the
+ * mid-span deflection located between steps to solver accuracy. */
+#include <math.h>
+#include <stdio.h>
+
+#include "solver/run_data.h"
+
+void run_midspan(const run_data *run, const double *y, double *w, double *w_rate)
+{
+    const int N = run->m->modes;
+    const double *q = y + 2 * VBI_VEHICLE_DOFS, *q_rate = q + N;
+    double sum = 0.0, sum_rate = 0.0;
+    for (int n = 0; n < N; n++) {
+        sum += run->mid_shape[n] * q[n];
+        sum_rate += run->mid_shape[n] * q_rate[n];
+    }
+    *w = sum;
+    *w_rate = sum_rate;
+}
+
+static void fill_sample(run_data *run, double t, const double *y, vbi_sample *s)
+{
+    const vbi_model *m = run->m;
+    const int N = m->modes;
+    const double *q = y + 2 * VBI_VEHICLE_DOFS;
+    vbi_axle_state ax[VBI_AXLES];
+    vbi_axle_states(m, &run->seg, t, y, ax);
+    double w_rate;
+    s->t = t;
+    s->kin = vbi_model_kinematics(m, t);
+    run_midspan(run, y, &s->w_mid, &w_rate);
+    for (int i = 0; i < VBI_AXLES; i++) {
+        s->u[i] = y[i];
+        s->road[i] = ax[i].road;
+        s->contact_force[i] = ax[i].contact_force;
+        s->on_bridge[i] = ax[i].on_bridge;
+    }
+    s->u_body = y[2];
+    s->theta = y[3];
+    s->modes = N;
+    s->q = q;
+    s->q_rate = q + N;
+    for (int p = 0; p < m->n_probes; p++) {
+        double w = 0.0;
+        for (int n = 0; n < N; n++) w += run->probe_shape[p * N + n] * q[n];
+        run->w_probe[p] = w;
+    }
+    s->n_probes = m->n_probes;
+    s->w_probe = run->w_probe;
+    s->state = y;
+}
+
+static double sample_time(const sampler_state *ss, double t_end)
+{
+    /* multiply, never accumulate, so the grid is the same in every run */
+    double t = ss->sampler.t0 + (double)ss->next * ss->sampler.step;
+    /* the last sample is t_end itself, whether or not it is on the grid */
+    return t > t_end - 1e-9 * ss->sampler.step ? t_end : t;
+}
+
+vbi_status run_emit_samples(run_data *run, double t_from, double t_to, bool inclusive,
+                            const double *y_end, char *err, size_t errsz)
+{
+    const double t_end = run->m->t_end;
+    for (int k = 0; k < run->n_samplers; k++) {
+        sampler_state *ss = &run->samplers[k];
+        while (!ss->done) {
+            double t = sample_time(ss, t_end);
+            if (t > t_to || (!inclusive && t <= t_from)) break;
+            const double *y = y_end;
+            if (t != t_to) {
+                if (run_interpolate(run, t) != 0)
+                    return vbi_fail(err, errsz, VBI_ERR_SOLVER,
+                                    "solver: dense output failed at t = %.9g s", t);
+                y = N_VGetArrayPointer(run->y_interp);
+            }
+            vbi_sample s;
+            fill_sample(run, t, y, &s);
+            char msg[256] = "sampler stopped the run";
+            if (ss->sampler.fn(ss->sampler.user, &s, msg, sizeof msg) != 0)
+                return vbi_fail(err, errsz, VBI_ERR_IO, "%s", msg);
+            if (t >= t_end) ss->done = true;
+            else ss->next++;
+        }
+    }
+    return VBI_OK;
+}
+
+static double interpolated_rate(run_data *run, double t, double *w)
+{
+    double w_rate;
+    run_interpolate(run, t);
+    run_midspan(run, N_VGetArrayPointer(run->y_interp), w, &w_rate);
+    return w_rate;
+}
+
+/* The root of the deflection rate inside (a, b), where it changes sign, by
+ * the Illinois variant of regula falsi on the dense output. */
+static void refine_extremum(run_data *run, extremum *e, double a, double fa, double b, double fb)
+{
+    double w = 0.0, t = a;
+    int side = 0;
+    for (int it = 0; it < 60; it++) {
+        t = (a * fb - b * fa) / (fb - fa);
+        double ft = interpolated_rate(run, t, &w);
+        if (ft == 0.0 || b - a < 1e-14 * fmax(1.0, fabs(b))) break;
+        if ((ft > 0) == (fb > 0)) {
+            b = t; fb = ft;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+        } else {
+            a = t; fa = ft;
+            if (side == 1) fb *= 0.5;
+            side = 1;
+        }
+    }
+    interpolated_rate(run, t, &w);
+    if (e->sign * w > e->sign * e->value) {
+        e->value = w;
+        e->time = t;
+    }
+}
+
+static void track_extremum(run_data *run, extremum *e, double t, double w, double w_rate)
+{
+    if (e->sign * w > e->sign * e->value) {
+        e->value = w;
+        e->time = t;
+    }
+    /* a maximum inside the step: the rate falls through zero (rises for a minimum) */
+    if (e->sign * run->w_rate_prev > 0.0 && e->sign * w_rate < 0.0)
+        refine_extremum(run, e, run->t_prev, run->w_rate_prev, t, w_rate);
+}
+
+void run_track_step(run_data *run, double t, const double *y)
+{
+    double w, w_rate;
+    run_midspan(run, y, &w, &w_rate);
+    track_extremum(run, &run->peak, t, w, w_rate);
+    track_extremum(run, &run->trough, t, w, w_rate);
+
+    vbi_axle_state ax[VBI_AXLES];
+    vbi_axle_states(run->m, &run->seg, t, y, ax);
+    vbi_run_result *r = run->result;
+    for (int i = 0; i < VBI_AXLES; i++) {
+        if (ax[i].contact_force < r->contact_force_min[i]) {
+            r->contact_force_min[i] = ax[i].contact_force;
+            r->t_contact_force_min[i] = t;
+        }
+    }
+    run->t_prev = t;
+    run->w_prev = w;
+    run->w_rate_prev = w_rate;
+}
