@@ -10,3 +10,19 @@ endfunction()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
+
+vbi_test(test_moving_force)
+vbi_test(test_crossing)
+vbi_test(test_case_file)
+vbi_test(test_history)
+
+add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:vbi_cli>)
+set_tests_properties(cli_bad_input PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The command-line contract users' scripts rely on, checked by the shared tool.
+find_program(PYTHON3 python3 REQUIRED)
+set(VBI_CONTRACT_TOOL ${CMAKE_SOURCE_DIR}/../shared/tools/check-contract)
+if(EXISTS ${VBI_CONTRACT_TOOL})
+  add_test(NAME contract COMMAND ${PYTHON3} ${VBI_CONTRACT_TOOL} $<TARGET_FILE:vbi_cli>)
+  set_tests_properties(contract PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()

@@ -155,7 +155,7 @@ void vbi_case_defaults(vbi_case *c)
         .rear_suspension_damping = 1.4e4, .front_suspension_damping = 1.7e5};
     c->motion = (vbi_motion){.v0 = 20.0, .a = 0.0, .front_start = 0.0, .t_end = NAN};
     c->physics = (vbi_physics){.slope_traction = true, .convective_term = true, .gravity = 9.81};
-    c->solver = (vbi_solver_settings){.method = VBI_METHOD_ERK, .rtol = 1e-8, .atol = 1e-12,
+    c->solver = (vbi_solver_settings){.method = VBI_METHOD_ERK, .rtol = 1e-8, .atol = 1e-10,
                                       .max_steps = 10000000};
     c->output = (vbi_output_settings){.step = 0.005, .n_probes = 0};
     c->render = (vbi_render_settings){.backend = VBI_BACKEND_AUTO, .width = 1280, .height = 720,
@@ -290,6 +290,7 @@ typedef struct parse_state {
     const char *path;
     FILE *file;
     int line;          /* line the reader last returned */
+    int section_line;  /* line of the last [section] header */
     bool line_too_long;
     bool failed;
     bool seen[VBI_MAX_KEYS];
@@ -306,6 +307,9 @@ static char *counting_reader(char *buf, int size, void *stream)
         ps->line++;
         size_t n = strlen(buf);
         if (n == (size_t)size - 1 && buf[n - 1] != '\n' && !feof(ps->file)) ps->line_too_long = true;
+        const char *p = buf;
+        while (isspace((unsigned char)*p)) p++;
+        if (*p == '[') ps->section_line = ps->line;
     }
     return r;
 }
@@ -345,9 +349,9 @@ static int on_ini_entry(void *user, const char *section, const char *name, const
         for (int i = 0; i < N_KEYS; i++) known_section |= strcmp(key_table[i].section, section) == 0;
         if (!known_section)
             vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
-                     "%s: unknown section [%s] (key '%s'); sections are case, bridge, vehicle, "
+                     "%s:%d: unknown section [%s]; sections are case, bridge, vehicle, "
                      "motion, physics, solver, output, render",
-                     where, section, name);
+                     ps->path, ps->section_line, section);
         else
             vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
                      "%s: unknown key '%s' in [%s] (see README.md, 'Case files')", where, name,
@@ -417,6 +421,8 @@ vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t e
     section[ls] = '\0';
     memcpy(name, dot + 1, ln);
     name[ln] = '\0';
+    for (size_t n = strlen(name); n > 0 && isspace((unsigned char)name[n - 1]); n--)
+        name[n - 1] = '\0';
     /* trim spaces around the value, as the INI parser does */
     const char *v = eq + 1;
     while (isspace((unsigned char)*v)) v++;

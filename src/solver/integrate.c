@@ -11,6 +11,7 @@
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 
+#include "solver/fast_vector.h"
 #include "solver/run_data.h"
 
 /* ---- right-hand side and Jacobian -------------------------------------- */
@@ -203,6 +204,10 @@ static vbi_status prepare(run_data *run, const vbi_model *m, vbi_method method,
     if (SUNContext_Create(NULL, &run->ctx) != 0)
         return vbi_fail(err, errsz, VBI_ERR_MEMORY, "SUNContext_Create failed");
     run->y = N_VNew_Serial(run->n, run->ctx);
+    if (run->y) {
+        N_VEnableFusedOps_Serial(run->y, SUNTRUE);
+        vbi_use_fast_vector_kernels(run->y);
+    }
     run->y_interp = N_VClone(run->y);
     run->f_zero = N_VClone(run->y);
     run->f_unit = N_VClone(run->y);

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Every class of bad input exits 1 with one message naming the key (or file
+# and line), and leaves no finished-looking output behind.
+# Usage: cli_bad_input.sh path/to/vbi
+set -u
+vbi=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0 passes=0
+
+# expect CODE NEEDLE... -- ARGS: exit status CODE and every NEEDLE in stderr
+expect() {
+    local code=$1; shift
+    local needles=()
+    while [ "$1" != "--" ]; do needles+=("$1"); shift; done
+    shift
+    local out="$work/out.$passes.$fails"
+    "$vbi" run "$@" -o "$out" >"$work/stdout" 2>"$work/stderr"
+    local rc=$?
+    local msg; msg=$(cat "$work/stderr")
+    local ok=1
+    [ "$rc" -eq "$code" ] || ok=0
+    for n in "${needles[@]}"; do grep -qF -- "$n" "$work/stderr" || ok=0; done
+    [ "$(wc -l <"$work/stderr")" -le 2 ] || ok=0
+    if [ -e "$out/history.csv" ] || [ -e "$out/summary.json" ]; then ok=0; fi
+    if [ $ok -eq 1 ]; then passes=$((passes + 1)); else
+        fails=$((fails + 1)); echo "FAIL: vbi run $* -> exit $rc, stderr: $msg (wanted $code, ${needles[*]})"; fi
+}
+
+case_file() { printf '%s\n' "$@" >"$work/case.ini"; echo "$work/case.ini"; }
+
+good=cases/paper.ini
+expect 1 "no_such.ini" -- "$work/no_such.ini"
+expect 1 "case.ini:2" "[brige]" -- "$(case_file '; comment' '[brige]' 'span = 1')"
+expect 1 "case.ini:3" "spam" -- "$(case_file '[bridge]' 'span = 100' 'spam = 1')"
+expect 1 "case.ini:2" "bridge.span" "12x" -- "$(case_file '[bridge]' 'span = 12x')"
+expect 1 "case.ini:2" "bridge.mass" "nan" -- "$(case_file '[bridge]' 'mass = nan')"
+expect 1 "case.ini:2" "bridge.mass" "> 0" -- "$(case_file '[bridge]' 'mass = -15300')"
+expect 1 "case.ini:3" "vehicle.body_mass" -- "$(case_file '' '[vehicle]' 'body_mass = -1')"
+expect 1 "case.ini:2" "bridge.EI" -- "$(case_file '[bridge]' 'EI = 0')"
+expect 1 "case.ini:2" "syntax error" -- "$(case_file '[bridge]' 'this line has no equals sign')"
+expect 1 "case.ini:3" "set twice" -- "$(case_file '[bridge]' 'span = 100' 'span = 90')"
+expect 1 "bridge.modes" "<= 500" -- $good --set bridge.modes=501
+expect 1 "bridge.modes" ">= 1" -- $good --set bridge.modes=0
+expect 1 "bridge.modes" "integer" -- $good --set bridge.modes=2.5
+expect 1 "vehicle.cg_to_rear" "axle_spacing" -- $good --set vehicle.cg_to_rear=5
+expect 1 "motion.v0" ">= 0" -- $good --set motion.v0=-1
+expect 1 "motion.a" "rest" -- $good --set motion.v0=0 --set motion.a=-2
+expect 1 "motion.t_end" "parked" -- $good --set motion.v0=0 --set motion.a=0
+expect 1 "motion.t_end" -- $good --set motion.t_end=-3
+expect 1 "bridge.damping_ratio" -- $good --set bridge.damping_ratio=1.5
+expect 1 "solver.method" "erk | bdf" -- $good --set solver.method=rk4
+expect 1 "solver.rtol" -- $good --set solver.rtol=0
+expect 1 "output.probes" -- $good --set output.probes=0.5,1.5
+expect 1 "output.probes" -- $good --set output.probes=0.5,,0.7
+expect 1 "output.step" "rows" -- $good --set output.step=1e-6 --set motion.t_end=1000
+expect 1 "physics.slope_traction" "true or false" -- $good --set physics.slope_traction=maybe
+expect 1 "unknown key" "no_such_key" -- $good --set bridge.no_such_key=1
+expect 1 "section.key=value" -- $good --set motion
+expect 1 "before the span" -- $good --set motion.front_start=-100 --set motion.v0=5 --set motion.a=-1
+expect 1 "beyond the span" -- $good --set motion.front_start=200
+expect 2 "solver failed" "max_steps" -- $good --set solver.max_steps=10
+
+echo "cli_bad_input: $passes passed, $fails failed"
+[ $fails -eq 0 ]

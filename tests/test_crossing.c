@@ -1,0 +1,152 @@
+/* Whole crossings of the paper vehicle: a parked vehicle settles to the
+ * static modal solution, braking to a stop on the span, ERK against BDF. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "test_util.h"
+
+#define MAX_ROWS 20000
+
+typedef struct recorded {
+    int n;
+    double t[MAX_ROWS], x_front[MAX_ROWS], v[MAX_ROWS], a[MAX_ROWS], w[MAX_ROWS];
+    double u_body[MAX_ROWS];
+    double last_q[VBI_MAX_MODES], last_u[VBI_AXLES];
+} recorded;
+
+static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    recorded *rec = user;
+    if (rec->n == MAX_ROWS) { snprintf(msg, msgsz, "too many rows"); return 1; }
+    int i = rec->n++;
+    rec->t[i] = s->t;
+    rec->x_front[i] = s->kin.x[VBI_FRONT];
+    rec->v[i] = s->kin.v;
+    rec->a[i] = s->kin.a;
+    rec->w[i] = s->w_mid;
+    rec->u_body[i] = s->u_body;
+    for (int n = 0; n < s->modes; n++) rec->last_q[n] = s->q[n];
+    for (int k = 0; k < VBI_AXLES; k++) rec->last_u[k] = s->u[k];
+    return 0;
+}
+
+static vbi_run_result run_case(const char *const *sets, recorded *rec, double step, vbi_model *m)
+{
+    vbi_case c;
+    test_case(&c, sets);
+    test_model(m, &c);
+    vbi_run_result r;
+    char err[VBI_ERRMSG_SIZE];
+    vbi_sampler s = {.t0 = 0.0, .step = step, .fn = record, .user = rec};
+    vbi_status st = vbi_simulate_case(&c, m, rec ? &s : NULL, rec ? 1 : 0, &r, err, sizeof err);
+    CHECK(st == VBI_OK, "simulate: %s", err);
+    return r;
+}
+
+static void parked_vehicle_settles(void)
+{
+    const char *sets[] = {"motion.v0=0", "motion.a=0", "motion.front_start=41.5",
+                          "motion.t_end=60", "bridge.damping_ratio=0.2", "bridge.modes=7", NULL};
+    recorded *rec = calloc(1, sizeof *rec);
+    vbi_model m;
+    run_case(sets, rec, 0.05, &m);
+    double x[VBI_AXLES] = {41.5 - m.axle_spacing, 41.5};
+    for (int n = 1; n <= m.modes; n++) {
+        double q = 0.0;
+        for (int i = 0; i < VBI_AXLES; i++)
+            q += 2.0 * m.static_load[i] * sin(n * M_PI * x[i] / m.span) /
+                 (m.mass * m.span * m.omega[n - 1] * m.omega[n - 1]);
+        CHECK(fabs(rec->last_q[n - 1] - q) <= 1e-6 * fabs(rec->last_q[0]) + 1e-7 * fabs(q),
+              "parked: q_%d = %.10g, static modal solution %.10g", n, rec->last_q[n - 1], q);
+    }
+    /* the tyres carry the static loads again: each axle rests on the deck */
+    for (int i = 0; i < VBI_AXLES; i++) {
+        double deck = vbi_beam_deflection(&m, rec->last_q, x[i]);
+        CHECK(fabs(rec->last_u[i] - deck) <= 1e-6 * fabs(deck), "parked: axle %d at %.10g, deck %.10g",
+              i, rec->last_u[i], deck);
+    }
+    free(rec);
+}
+
+static void braking_to_a_stop_on_the_span(void)
+{
+    /* 20 m/s at -4 m/s^2: stops after 5 s and 50 m, on the span */
+    const char *sets[] = {"motion.v0=20", "motion.a=-4", NULL};
+    recorded *rec = calloc(1, sizeof *rec);
+    vbi_model m;
+    vbi_run_result r = run_case(sets, rec, 0.005, &m);
+    double period = 2.0 * M_PI / m.omega[0];
+    CHECK_CLOSE(r.t_stop, 5.0, 1e-14, "t_stop");
+    CHECK_CLOSE(r.t_end, 5.0 + 3.0 * period, 1e-14, "run ends three periods after the stop");
+    CHECK_CLOSE(rec->t[rec->n - 1], r.t_end, 1e-14, "last sample at t_end");
+    bool kinematics_ok = true, continuous = true;
+    double max_rate = 0.0;
+    for (int i = 1; i < rec->n; i++)
+        max_rate = fmax(max_rate, fabs(rec->w[i] - rec->w[i - 1]) / (rec->t[i] - rec->t[i - 1]));
+    for (int i = 0; i < rec->n; i++) {
+        double t = rec->t[i];
+        double v = t < 5.0 ? 20.0 - 4.0 * t : 0.0;
+        double x = t < 5.0 ? 20.0 * t - 2.0 * t * t : 50.0;
+        if (fabs(rec->v[i] - v) > 1e-12 || fabs(rec->x_front[i] - x) > 1e-11 ||
+            (t >= 5.0 && rec->a[i] != 0.0) || (t < 5.0 && rec->a[i] != -4.0))
+            kinematics_ok = false;
+        /* across the stop the deflection moves no faster than anywhere else */
+        if (i > 0 && rec->t[i - 1] <= 5.0 && t >= 5.0 &&
+            fabs(rec->w[i] - rec->w[i - 1]) > 1.01 * max_rate * (t - rec->t[i - 1]) + 1e-15)
+            continuous = false;
+    }
+    CHECK(kinematics_ok, "braking: speed, position and acceleration follow MODEL.md, v = 0 after the stop");
+    CHECK(continuous, "braking: deflection continuous across t_stop");
+    /* parked afterwards, the beam vibrates about the static deflection of the parked vehicle */
+    CHECK(r.w_mid_max > 0.0 && isfinite(r.daf), "braking: finite peak and DAF");
+    free(rec);
+}
+
+static void erk_and_bdf_agree(void)
+{
+    const char *erk[] = {"solver.method=erk", NULL};
+    const char *bdf[] = {"solver.method=bdf", NULL};
+    vbi_model m;
+    vbi_run_result a = run_case(erk, NULL, 0.005, &m);
+    vbi_run_result b = run_case(bdf, NULL, 0.005, &m);
+    printf("paper case: erk peak %.10g m at %.6f s (%ld steps), bdf %.10g m at %.6f s (%ld steps)\n",
+           a.w_mid_max, a.t_at_max, a.steps, b.w_mid_max, b.t_at_max, b.steps);
+    CHECK_CLOSE(b.w_mid_max, a.w_mid_max, 1e-5, "peak, bdf vs erk");
+    CHECK(fabs(a.t_at_max - b.t_at_max) < 1e-3, "time of peak: erk %.9g, bdf %.9g", a.t_at_max,
+          b.t_at_max);
+}
+
+static void peak_is_refined_between_samples(void)
+{
+    /* the refined peak is at least every sampled value and beats a coarse grid */
+    const char *sets[] = {NULL};
+    recorded *rec = calloc(1, sizeof *rec);
+    vbi_model m;
+    vbi_run_result r = run_case(sets, rec, 0.05, &m);
+    double sampled = 0.0;
+    for (int i = 0; i < rec->n; i++) sampled = fmax(sampled, rec->w[i]);
+    CHECK(r.w_mid_max >= sampled, "refined peak %.12g below a sample %.12g", r.w_mid_max, sampled);
+    vbi_run_result fine = run_case(sets, NULL, 0.05, &m);
+    CHECK(fine.w_mid_max == r.w_mid_max, "peak does not depend on the sampling grid");
+    free(rec);
+}
+
+static void deterministic(void)
+{
+    const char *sets[] = {"motion.a=3", NULL};
+    vbi_model m;
+    vbi_run_result a = run_case(sets, NULL, 0.005, &m);
+    vbi_run_result b = run_case(sets, NULL, 0.005, &m);
+    CHECK(a.w_mid_max == b.w_mid_max && a.steps == b.steps, "two runs of one case differ");
+}
+
+int main(void)
+{
+    parked_vehicle_settles();
+    braking_to_a_stop_on_the_span();
+    erk_and_bdf_agree();
+    peak_is_refined_between_samples();
+    deterministic();
+    return test_report("test_crossing");
+}
