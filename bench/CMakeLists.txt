@@ -1,3 +1,7 @@
+# Benchmarks: built with the tests, run by hand (they report, they do not assert).
+add_executable(bench_solver bench_solver.c)
+target_link_libraries(bench_solver PRIVATE vbi)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()

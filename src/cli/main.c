@@ -13,6 +13,7 @@ typedef struct command {
 
 static const command commands[] = {
     {"run", cmd_run, "simulate a crossing: history.csv and summary.json"},
+    {"render", cmd_render, "draw the crossing off-screen: PNG frames (and an MP4 with --video)"},
     {"keys", cmd_keys, "list every case-file key with its unit and meaning"},
 };
 

@@ -127,9 +127,17 @@ static void track_extremum(run_data *run, extremum *e, double t, double w, doubl
         e->value = w;
         e->time = t;
     }
-    /* a maximum inside the step: the rate falls through zero (rises for a minimum) */
-    if (e->sign * run->w_rate_prev > 0.0 && e->sign * w_rate < 0.0)
-        refine_extremum(run, e, run->t_prev, run->w_rate_prev, t, w_rate);
+    /* a maximum inside the step: the rate falls through zero (rises for a minimum).
+     * Inside one step the curve cannot rise above its higher end by more than
+     * half a step at the larger end rate, so steps that cannot beat the
+     * extremum so far are not refined (many modes make many small wiggles). */
+    if (e->sign * run->w_rate_prev > 0.0 && e->sign * w_rate < 0.0) {
+        double h = t - run->t_prev;
+        double best_end = e->sign * w > e->sign * run->w_prev ? w : run->w_prev;
+        double bound = e->sign * best_end + 0.5 * h * (fabs(run->w_rate_prev) + fabs(w_rate));
+        if (bound >= e->sign * e->value)
+            refine_extremum(run, e, run->t_prev, run->w_rate_prev, t, w_rate);
+    }
 }
 
 void run_track_step(run_data *run, double t, const double *y)

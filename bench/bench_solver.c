@@ -1,0 +1,89 @@
+/* Solver benchmark: wall time of one paper crossing (3 modes, rtol 1e-8,
+ * history.csv written) and of a 200-mode crossing with each method.
+ * Reported, not asserted: run it on a quiet machine and compare ratios.
+ *     build/bench/bench_solver [repeats]                                  */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "vbi/case.h"
+#include "vbi/io.h"
+#include "vbi/output.h"
+#include "vbi/solver.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int compare(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* One crossing as `vbi run` does it: case, model, solve, history.csv, summary. */
+static int crossing(const char *const *sets, const char *dir, vbi_run_result *r)
+{
+    char err[VBI_ERRMSG_SIZE], path[512], spath[512];
+    vbi_case c;
+    vbi_model m;
+    vbi_case_defaults(&c);
+    for (int i = 0; sets[i]; i++)
+        if (vbi_case_set(&c, sets[i], err, sizeof err)) { fprintf(stderr, "%s\n", err); return 1; }
+    if (vbi_case_validate(&c, err, sizeof err) || vbi_model_init(&m, &c, err, sizeof err)) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    snprintf(path, sizeof path, "%s/history.csv", dir);
+    snprintf(spath, sizeof spath, "%s/summary.json", dir);
+    vbi_history_writer *w;
+    if (vbi_history_open(&w, path, &m, err, sizeof err)) { fprintf(stderr, "%s\n", err); return 1; }
+    vbi_sampler s = {.step = c.output.step, .fn = vbi_history_row, .user = w};
+    vbi_status st = vbi_simulate_case(&c, &m, &s, 1, r, err, sizeof err);
+    vbi_history_close(w, st == VBI_OK, err, sizeof err);
+    if (st == VBI_OK) st = vbi_summary_write(spath, &c, &m, r, err, sizeof err);
+    if (st) { fprintf(stderr, "%s\n", err); return 1; }
+    return 0;
+}
+
+static void measure(const char *label, const char *const *sets, const char *dir, int repeats)
+{
+    double *t = malloc(sizeof(double) * (size_t)repeats);
+    vbi_run_result r;
+    for (int i = 0; i < repeats; i++) {
+        double t0 = now();
+        if (crossing(sets, dir, &r)) exit(1);
+        t[i] = now() - t0;
+    }
+    qsort(t, (size_t)repeats, sizeof t[0], compare);
+    printf("%-44s median %8.3f ms  min %8.3f ms  (%d runs; %ld steps, %ld rhs evals)\n", label,
+           1e3 * t[repeats / 2], 1e3 * t[0], repeats, r.steps, r.rhs_evals);
+    free(t);
+}
+
+int main(int argc, char **argv)
+{
+    int repeats = argc > 1 ? atoi(argv[1]) : 50;
+    if (repeats < 1) repeats = 1;
+    char dir[] = "/tmp/vbi_bench_XXXXXX";
+    if (!mkdtemp(dir)) return 1;
+    const char *paper[] = {"solver.rtol=1e-8", NULL};
+    const char *paper_bdf[] = {"solver.rtol=1e-8", "solver.method=bdf", NULL};
+    const char *modes200_erk[] = {"bridge.modes=200", "solver.method=erk", NULL};
+    const char *modes200_bdf[] = {"bridge.modes=200", "solver.method=bdf", NULL};
+    printf("vbi solver benchmark (paper vehicle, v0 = 20 m/s, a = 0; history.csv and summary.json written)\n");
+    measure("paper crossing, 3 modes, erk, rtol 1e-8", paper, dir, repeats);
+    measure("paper crossing, 3 modes, bdf, rtol 1e-8", paper_bdf, dir, repeats);
+    int heavy = repeats / 10 > 3 ? repeats / 10 : 3;
+    measure("200 modes, erk, rtol 1e-8", modes200_erk, dir, heavy);
+    measure("200 modes, bdf, rtol 1e-8", modes200_bdf, dir, heavy);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    return system(cmd) == 0 ? 0 : 1;
+}

@@ -1,0 +1,28 @@
+# The off-screen renderer: OSMesa and EGL contexts, embedded shaders, FreeType
+# text, libpng frames (src/image), pthread encoders.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# Shaders become a C file in the build tree; editing one reruns the script.
+file(GLOB VBI_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag)
+set(VBI_SHADERS_C ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.c)
+add_custom_command(
+  OUTPUT ${VBI_SHADERS_C}
+  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${VBI_SHADERS}" -DOUT=${VBI_SHADERS_C}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${VBI_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders"
+  VERBATIM)
+# the vbi target lives in the top directory: a target here carries the rule
+add_custom_target(vbi_shaders DEPENDS ${VBI_SHADERS_C})
+add_dependencies(vbi vbi_shaders)
+
+target_sources(vbi PRIVATE
+  gl_context.c context_osmesa.c context_egl.c shaders.c canvas.c text.c plot.c scene.c
+  track.c renderer.c frames.c ${VBI_SHADERS_C}
+  ${CMAKE_SOURCE_DIR}/src/image/png_io.c)
+target_link_libraries(vbi PUBLIC PkgConfig::OSMESA PkgConfig::EGL Freetype::Freetype PNG::PNG ZLIB::ZLIB)

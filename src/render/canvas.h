@@ -1,0 +1,73 @@
+/* A 2D canvas in frame pixels (origin top left, y down): antialiased
+ * strokes and fills, and glyph quads, batched into two vertex lists and
+ * drawn on canvas_flush. Everything the frame shows except the deck goes
+ * through here, so the frame, the inset plot and later report figures share
+ * one look. */
+#ifndef VBI_RENDER_CANVAS_H
+#define VBI_RENDER_CANVAS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "render/gl_api.h"
+#include "vbi/status.h"
+
+typedef struct rgba8 {
+    unsigned char r, g, b, a;
+} rgba8;
+
+typedef struct shape_vertex {
+    float x, y, d, hw; /* position; distance from the centre line and half width, px */
+    rgba8 color;
+} shape_vertex;
+
+typedef struct glyph_vertex {
+    float x, y, u, v;
+    rgba8 color;
+} glyph_vertex;
+
+typedef struct vertex_list {
+    void *data;
+    size_t count, capacity, size; /* size: bytes a vertex */
+} vertex_list;
+
+typedef struct canvas {
+    const vbi_gl *gl;
+    int width, height;
+    bool analytic;
+    GLuint shape_program, glyph_program;
+    GLuint shape_vao, shape_vbo, glyph_vao, glyph_vbo;
+    GLint shape_viewport, shape_analytic, glyph_viewport, glyph_atlas_size, glyph_atlas;
+    GLuint atlas;           /* text's atlas texture (R8) */
+    int atlas_w, atlas_h;
+    vertex_list shapes, glyphs;
+    bool out_of_memory;
+} canvas;
+
+vbi_status canvas_init(canvas *cv, const vbi_gl *gl, int width, int height, bool analytic,
+                       char *err, size_t errsz);
+void canvas_destroy(canvas *cv);
+
+/* Draws and empties both batches (shapes first, then text over them). */
+void canvas_flush(canvas *cv);
+
+/* A polyline of n points (xy pairs) width px wide, mitred joins; closed joins
+ * the last point to the first. */
+void canvas_stroke(canvas *cv, const float *xy, int n, float width, rgba8 c, bool closed);
+/* A line from (x0,y0) to (x1,y1). */
+void canvas_line(canvas *cv, float x0, float y0, float x1, float y1, float width, rgba8 c);
+/* A dashed line: dash and gap lengths in px. */
+void canvas_dashed(canvas *cv, float x0, float y0, float x1, float y1, float width, float dash,
+                   float gap, rgba8 c);
+/* A convex polygon, edges antialiased by a one-pixel fringe of its colour. */
+void canvas_fill(canvas *cv, const float *xy, int n, rgba8 c);
+/* An axis-aligned rectangle without antialiasing (pixel-aligned backgrounds). */
+void canvas_rect(canvas *cv, float x, float y, float w, float h, rgba8 c);
+/* A filled disc and a circle outline. */
+void canvas_disc(canvas *cv, float cx, float cy, float r, rgba8 c);
+void canvas_circle(canvas *cv, float cx, float cy, float r, float width, rgba8 c);
+
+/* Appends one glyph quad (used by text.c): pixel rectangle and atlas texels. */
+void canvas_glyph(canvas *cv, const float pos[4][2], const float uv[4][2], rgba8 c);
+
+#endif

@@ -1,0 +1,17 @@
+# Writes OUT, a C file holding every shader in SOURCES (a ;-list) as a string
+# table, so the binary runs from any directory. Run with cmake -P.
+set(body "/* generated from shaders/ by embed_shaders.cmake: do not edit */\n#include <stddef.h>\n\n")
+set(table "")
+foreach(src IN LISTS SOURCES)
+  get_filename_component(name ${src} NAME)
+  string(MAKE_C_IDENTIFIER ${name} id)
+  file(READ ${src} hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  string(APPEND body "static const char ${id}[] = {${bytes}0x00};\n")
+  string(APPEND table "    {\"${name}\", ${id}},\n")
+endforeach()
+string(APPEND body "\ntypedef struct embedded_shader { const char *name, *source; } embedded_shader;\n")
+string(APPEND body "const embedded_shader vbi_embedded_shaders[] = {\n${table}    {NULL, NULL}};\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
+file(REMOVE ${OUT}.tmp)

@@ -1,0 +1,340 @@
+/* The renderer: one GL context, its framebuffers, and the frame layout. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/plot.h"
+#include "render/renderer.h"
+#include "render/track.h"
+
+static const rgba8 INK = {35, 40, 48, 255};
+static const rgba8 MUTED = {105, 110, 120, 255};
+static const rgba8 FAINT = {172, 200, 230, 255};
+static const rgba8 BOLD = {31, 92, 168, 255};
+static const rgba8 CURSOR = {196, 40, 44, 255};
+static const rgba8 PANEL_EDGE = {200, 204, 210, 255};
+
+static vbi_status check_settings(const vbi_render_settings *rs, char *err, size_t errsz)
+{
+    if (rs->width < 64 || rs->width > 7680)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.width must be in [64, 7680] px (got %d)", rs->width);
+    if (rs->height < 64 || rs->height > 4320)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.height must be in [64, 4320] px (got %d)", rs->height);
+    if (!(rs->fps > 0) || !isfinite(rs->fps))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.fps must be > 0 (got %g)", rs->fps);
+    if (!(rs->time_scale > 0) || !isfinite(rs->time_scale))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.time_scale must be > 0 (got %g)", rs->time_scale);
+    if (!isnan(rs->exaggeration) && !(rs->exaggeration > 0 && isfinite(rs->exaggeration)))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.exaggeration must be auto or > 0 (got %g)",
+                        rs->exaggeration);
+    if (rs->backend != VBI_BACKEND_AUTO && rs->backend != VBI_BACKEND_OSMESA && rs->backend != VBI_BACKEND_EGL)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.backend must be auto, osmesa or egl");
+    return VBI_OK;
+}
+
+static vbi_status make_renderbuffer_fbo(const vbi_gl *gl, int w, int h, int samples, GLuint *fbo,
+                                        GLuint *rb, char *err, size_t errsz)
+{
+    gl->GenFramebuffers(1, fbo);
+    gl->GenRenderbuffers(1, rb);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, *rb);
+    if (samples > 1)
+        gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    else
+        gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, *fbo);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, *rb);
+    GLenum status = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        return vbi_fail(err, errsz, VBI_ERR_RENDER, "a %dx%d framebuffer (%d samples) is incomplete (0x%x)",
+                        w, h, samples, (unsigned)status);
+    return VBI_OK;
+}
+
+static vbi_status make_framebuffers(vbi_renderer *r, char *err, size_t errsz)
+{
+    const vbi_gl *gl = &r->gl;
+    GLint max_rb = 0;
+    gl->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+    if (r->rs.width > max_rb || r->rs.height > max_rb)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.width/render.height: %dx%d exceeds the GL limit %d",
+                        r->rs.width, r->rs.height, max_rb);
+    vbi_status st = make_renderbuffer_fbo(gl, r->rs.width, r->rs.height, 1, &r->fbo, &r->color_rb, err, errsz);
+    int samples = r->rs.antialias == VBI_AA_MSAA ? 4 : 1;
+    if (!st && samples > 1)
+        st = make_renderbuffer_fbo(gl, r->rs.width, r->rs.height, samples, &r->msaa_fbo, &r->msaa_rb, err, errsz);
+    if (!st)
+        st = make_renderbuffer_fbo(gl, r->rs.width, r->rs.height, samples, &r->static_fbo, &r->static_rb, err, errsz);
+    return st;
+}
+
+/* Fractions of the frame, so any size keeps the composition. */
+static void layout(vbi_renderer *r)
+{
+    double W = r->rs.width, H = r->rs.height;
+    r->k = fmin(W / 1280.0, H / 720.0);
+    r->header = (plot_rect){0, 0, (float)W, (float)(0.1 * H)};
+    scene_view *v = &r->main_view;
+    v->ox = (float)(0.07 * W);
+    v->x0 = 0;
+    v->s = (float)(0.86 * W / r->model.span);
+    v->top = (float)(0.235 * H);
+    v->deck_half = (float)(6.5 * r->k);
+    v->ground = (float)(0.13 * H);
+    v->arrow_px = (float)(30 * r->k);
+    v->clip = (plot_rect){0, (float)(0.1 * H), (float)W, (float)(0.325 * H)};
+    v->detail = false;
+    v->force_arrows = r->rs.force_arrows;
+    r->detail_box = (plot_rect){(float)(0.02 * W), (float)(0.445 * H), (float)(0.46 * W), (float)(0.53 * H)};
+    r->plot_box = (plot_rect){(float)(0.5 * W), (float)(0.445 * H), (float)(0.48 * W), (float)(0.53 * H)};
+}
+
+vbi_status vbi_renderer_create(const vbi_render_settings *rs, const vbi_model *m,
+                               const char *title, vbi_renderer **out, char *err, size_t errsz)
+{
+    *out = NULL;
+    vbi_status st = check_settings(rs, err, errsz);
+    if (st) return st;
+    vbi_renderer *r = calloc(1, sizeof *r);
+    if (!r) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    r->rs = *rs;
+    r->model = *m;
+    snprintf(r->title, sizeof r->title, "%s", title ? title : "");
+    st = gl_context_open(rs->backend, rs->width, rs->height, &r->backend, &r->ctx, &r->gl, err, errsz);
+    if (st) { free(r); return st; }
+    layout(r);
+    st = make_framebuffers(r, err, errsz);
+    if (!st) st = canvas_init(&r->cv, &r->gl, rs->width, rs->height, rs->antialias == VBI_AA_ANALYTIC, err, errsz);
+    if (!st) st = text_init(&r->ta, &r->gl, r->k, err, errsz);
+    if (!st) st = scene_init(&r->sc, &r->gl, &r->model, err, errsz);
+    if (st) { vbi_renderer_free(r); return st; }
+    r->cv.atlas = r->ta.texture;
+    r->cv.atlas_w = r->ta.width;
+    r->cv.atlas_h = r->ta.height;
+    *out = r;
+    return VBI_OK;
+}
+
+const char *vbi_renderer_backend(const vbi_renderer *r)
+{
+    return r->backend->name;
+}
+
+void vbi_renderer_deck_pixel(const vbi_renderer *r, double x, double deflection, double e,
+                             double *px, double *py)
+{
+    const scene_view *v = &r->main_view;
+    *px = v->ox + v->s * (x - v->x0);
+    *py = v->top + v->s * e * deflection;
+}
+
+/* ---- the frame ------------------------------------------------------------ */
+
+static void draw_header_static(vbi_renderer *r, double e)
+{
+    canvas *cv = &r->cv;
+    const text_atlas *ta = &r->ta;
+    float W = (float)r->rs.width, k = (float)r->k;
+    char buf[128], title[VBI_TITLE_SIZE + 4];
+    snprintf(buf, sizeof buf, "deflection and pitch \xc3\x97%g%s", e,
+             isnan(r->rs.exaggeration) ? " (auto)" : "");
+    text_draw(ta, cv, TEXT_NORMAL, W - 24 * k, 30 * k, buf, MUTED, 1.0f);
+    /* a long title gives way to the factor, which the frame must show */
+    float room = W - 72 * k - text_width(ta, TEXT_NORMAL, buf);
+    snprintf(title, sizeof title, "%s", r->title[0] ? r->title : "vbi");
+    size_t n = strlen(title);
+    while (n > 0 && text_width(ta, TEXT_TITLE, title) > room) {
+        do n--; while (n > 0 && ((unsigned char)title[n] & 0xC0) == 0x80); /* whole UTF-8 characters */
+        memcpy(title + n, "...", 4);
+    }
+    text_draw(ta, cv, TEXT_TITLE, 24 * k, 30 * k, title, INK, 0);
+    canvas_line(cv, 24 * k, 68 * k, W - 24 * k, 68 * k, 1.0f, PANEL_EDGE);
+}
+
+static void draw_readouts(vbi_renderer *r, const vbi_frame_state *f)
+{
+    canvas *cv = &r->cv;
+    const text_atlas *ta = &r->ta;
+    float k = (float)r->k;
+    char buf[512];
+    snprintf(buf, sizeof buf,
+             "t = %.3f s     v = %.2f m/s     a = %.2f m/s\xc2\xb2     x_f = %.2f m     w_mid = %.2f mm"
+             "     P_r = %.1f kN     P_f = %.1f kN%s",
+             f->t, f->kin.v, f->kin.a, f->kin.x[VBI_FRONT], 1000 * f->w_mid,
+             f->contact_force[VBI_REAR] / 1000, f->contact_force[VBI_FRONT] / 1000,
+             f->kin.stopped ? "     stopped" : "");
+    text_draw(ta, cv, TEXT_NORMAL, 24 * k, 58 * k, buf, INK, 0);
+}
+
+static void panel_frame(vbi_renderer *r, plot_rect b, const char *label)
+{
+    float p[8] = {b.x, b.y, b.x + b.w, b.y, b.x + b.w, b.y + b.h, b.x, b.y + b.h};
+    canvas_stroke(&r->cv, p, 4, 1.0f, PANEL_EDGE, true);
+    text_draw(&r->ta, &r->cv, TEXT_SMALL, b.x + 10 * (float)r->k, b.y + 18 * (float)r->k, label, MUTED, 0);
+}
+
+static void draw_detail(vbi_renderer *r, const vbi_frame_state *f, double e)
+{
+    plot_rect b = r->detail_box;
+    const vbi_model *m = &r->model;
+    double xc = f->kin.x[VBI_REAR] + m->cg_distance[VBI_REAR];
+    double width_m = m->axle_spacing + 8.0;
+    scene_view v = r->main_view;
+    v.s = (float)(b.w / width_m);
+    v.x0 = xc;
+    v.ox = b.x + 0.5f * b.w;
+    /* follow the deck down so the vehicle stays in the panel */
+    v.top = b.y + 0.74f * b.h - v.s * (float)(e * scene_deflection(&r->sc, f, xc));
+    v.deck_half = 0.3f * v.s;
+    v.ground = 40.0f * v.s;
+    v.arrow_px = 0.17f * b.h;
+    v.clip = (plot_rect){b.x + 1, b.y + 1, b.w - 2, b.h - 2};
+    v.detail = true;
+    scene_draw(&r->sc, &r->cv, &r->ta, &v, f, e);
+    panel_frame(r, b, "vehicle close-up (same exaggeration)");
+}
+
+/* The inset's axes and data: the same for every frame of a track. */
+typedef struct inset {
+    plot p;
+    const double *t;
+    double *wmm;
+    long n;
+} inset;
+
+static bool inset_begin(vbi_renderer *r, const vbi_render_track *tr, inset *in)
+{
+    const double *w;
+    in->n = render_track_curve(tr, &in->t, &w);
+    in->wmm = malloc((size_t)(in->n > 0 ? in->n : 1) * sizeof *in->wmm);
+    if (!in->wmm) { r->cv.out_of_memory = true; return false; }
+    double lo = 0, hi = 0;
+    for (long i = 0; i < in->n; i++) {
+        in->wmm[i] = 1000 * w[i];
+        lo = fmin(lo, in->wmm[i]);
+        hi = fmax(hi, in->wmm[i]);
+    }
+    plot_rect b = r->plot_box;
+    float k = (float)r->k;
+    plot_begin(&in->p, &r->cv, &r->ta, (plot_rect){b.x, b.y + 22 * k, b.w, b.h - 22 * k});
+    plot_set_x(&in->p, 0, render_track_t_end(tr), "time t (s)");
+    plot_set_y(&in->p, lo, hi, "mid-span deflection w_mid (mm, down +)");
+    return true;
+}
+
+static void draw_inset_static(vbi_renderer *r, const vbi_render_track *tr)
+{
+    inset in;
+    if (!inset_begin(r, tr, &in)) return;
+    plot_axes(&in.p);
+    plot_hline(&in.p, 0, PANEL_EDGE, 1.0f, false);
+    plot_curve(&in.p, in.t, in.wmm, (int)in.n, FAINT, 1.6f);
+    plot_legend_entry legend[2] = {{"whole run", FAINT, 1.6f}, {"so far", BOLD, 2.2f}};
+    plot_legend(&in.p, legend, 2, PLOT_LEGEND_ABOVE);
+    text_draw(&r->ta, &r->cv, TEXT_NORMAL, r->plot_box.x + 4 * (float)r->k, r->plot_box.y + 16 * (float)r->k,
+              "Mid-span deflection", INK, 0);
+    free(in.wmm);
+}
+
+static void draw_inset_moving(vbi_renderer *r, const vbi_render_track *tr, const vbi_frame_state *f)
+{
+    inset in;
+    if (!inset_begin(r, tr, &in)) return;
+    long now = 0;
+    while (now < in.n && in.t[now] <= f->t) now++;
+    plot_curve(&in.p, in.t, in.wmm, (int)now, BOLD, 2.2f);
+    plot_vline(&in.p, f->t, CURSOR, 1.2f, true);
+    plot_dot(&in.p, f->t, 1000 * f->w_mid, 3.5f * (float)r->k, BOLD);
+    free(in.wmm);
+}
+
+static void begin_target(vbi_renderer *r, GLuint fbo)
+{
+    const vbi_gl *gl = &r->gl;
+    gl->BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl->Viewport(0, 0, r->rs.width, r->rs.height);
+    gl->Disable(GL_DEPTH_TEST);
+    gl->Disable(GL_SCISSOR_TEST);
+    gl->Enable(GL_BLEND);
+    gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+void renderer_prepare(vbi_renderer *r, const vbi_render_track *tr)
+{
+    const vbi_gl *gl = &r->gl;
+    begin_target(r, r->static_fbo);
+    gl->ClearColor(1, 1, 1, 1);
+    gl->Clear(GL_COLOR_BUFFER_BIT);
+    draw_header_static(r, vbi_render_track_exaggeration(tr));
+    scene_draw_static(&r->sc, &r->cv, &r->ta, &r->main_view);
+    draw_inset_static(r, tr);
+    canvas_flush(&r->cv);
+}
+
+static void draw_frame(vbi_renderer *r, const vbi_render_track *tr, const vbi_frame_state *f)
+{
+    const vbi_gl *gl = &r->gl;
+    double e = vbi_render_track_exaggeration(tr);
+    GLuint target = r->msaa_fbo ? r->msaa_fbo : r->fbo;
+    /* start from the cached layer: a copy is far cheaper than redrawing it */
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->static_fbo);
+    gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    gl->BlitFramebuffer(0, 0, r->rs.width, r->rs.height, 0, 0, r->rs.width, r->rs.height,
+                        GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    begin_target(r, target);
+    scene_draw_moving(&r->sc, &r->cv, &r->ta, &r->main_view, f, e);
+    draw_detail(r, f, e);
+    draw_inset_moving(r, tr, f);
+    draw_readouts(r, f);
+    canvas_flush(&r->cv);
+    if (r->msaa_fbo) {
+        /* resolve the samples into the plain framebuffer that is read back */
+        gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->msaa_fbo);
+        gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo);
+        gl->BlitFramebuffer(0, 0, r->rs.width, r->rs.height, 0, 0, r->rs.width, r->rs.height,
+                            GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo);
+}
+
+vbi_status renderer_draw_prepared(vbi_renderer *r, const vbi_render_track *tr,
+                                  const vbi_frame_state *f, unsigned char *rgba, char *err,
+                                  size_t errsz)
+{
+    if (!f) return vbi_fail(err, errsz, VBI_ERR_RENDER, "no frame to draw");
+    draw_frame(r, tr, f);
+    r->backend->read_pixels(r->ctx, &r->gl, r->rs.width, r->rs.height, rgba);
+    GLenum e = r->gl.GetError();
+    if (r->cv.out_of_memory) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory while drawing");
+    if (e != GL_NO_ERROR)
+        return vbi_fail(err, errsz, VBI_ERR_RENDER, "OpenGL error 0x%x drawing t = %g s", (unsigned)e, f->t);
+    return VBI_OK;
+}
+
+vbi_status vbi_renderer_draw(vbi_renderer *r, const vbi_render_track *tr,
+                             const vbi_frame_state *f, unsigned char *rgba, char *err,
+                             size_t errsz)
+{
+    renderer_prepare(r, tr);
+    return renderer_draw_prepared(r, tr, f, rgba, err, errsz);
+}
+
+void vbi_renderer_free(vbi_renderer *r)
+{
+    if (!r) return;
+    if (r->ctx) {
+        const vbi_gl *gl = &r->gl;
+        scene_destroy(&r->sc);
+        text_destroy(&r->ta);
+        canvas_destroy(&r->cv);
+        if (r->fbo) gl->DeleteFramebuffers(1, &r->fbo);
+        if (r->color_rb) gl->DeleteRenderbuffers(1, &r->color_rb);
+        if (r->msaa_fbo) gl->DeleteFramebuffers(1, &r->msaa_fbo);
+        if (r->msaa_rb) gl->DeleteRenderbuffers(1, &r->msaa_rb);
+        if (r->static_fbo) gl->DeleteFramebuffers(1, &r->static_fbo);
+        if (r->static_rb) gl->DeleteRenderbuffers(1, &r->static_rb);
+        r->backend->destroy(r->ctx);
+    }
+    free(r);
+}

@@ -1,0 +1,53 @@
+/* The crossing in side elevation: deck, supports, abutments, approach roads
+ * and the vehicle, drawn through a view that maps metres to pixels. The same
+ * drawing serves the whole-bridge view and the vehicle close-up. */
+#ifndef VBI_RENDER_SCENE_H
+#define VBI_RENDER_SCENE_H
+
+#include "render/canvas.h"
+#include "render/plot.h"
+#include "render/text.h"
+#include "vbi/model.h"
+#include "vbi/render.h"
+
+/* px = ox + s * (x - x0); py = top + s * (displacement_down - height_up). */
+typedef struct scene_view {
+    float ox, top, s;
+    double x0;
+    float deck_half;   /* half the deck depth, px */
+    float ground;      /* px below the deck top of the ground line */
+    float arrow_px;    /* length of a static-load force arrow */
+    plot_rect clip;    /* the scissor box, px */
+    bool detail;       /* the close-up: labels on springs and forces */
+    bool force_arrows;
+} scene_view;
+
+typedef struct scene {
+    const vbi_gl *gl;
+    const vbi_model *model;
+    GLuint deck_program, deck_vao, deck_vbo;
+    GLint u_viewport, u_view, u_top, u_half, u_scale, u_span, u_modes, u_q, u_analytic;
+    GLint u_color_top, u_color_bottom, u_color_edge;
+    float qbuf[4 * 125];
+    float stations[4 * 3001]; /* the strip's vertices: x and side, two a station */
+} scene;
+
+vbi_status scene_init(scene *sc, const vbi_gl *gl, const vbi_model *m, char *err, size_t errsz);
+void scene_destroy(scene *sc);
+
+/* Draws the crossing in state f, displacements times e, through view v
+ * (scissored to v->clip). Flushes cv. */
+void scene_draw(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v,
+                const vbi_frame_state *f, double e);
+
+/* The parts that do not move (abutments, roads, ground, supports, span
+ * marks), and the parts that do (deck, vehicle): a frame loop draws the
+ * first once into a cached layer. scene_draw is both in order. */
+void scene_draw_static(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v);
+void scene_draw_moving(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v,
+                       const vbi_frame_state *f, double e);
+
+/* The deflection Y(x) of state f (m, downward), as the deck shader computes it. */
+double scene_deflection(const scene *sc, const vbi_frame_state *f, double x);
+
+#endif

@@ -1,0 +1,244 @@
+/* Recording a run for rendering: the state at every frame time and a fine
+ * mid-span curve, both from the solver's dense output. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/track.h"
+
+/* Points of the inset's curve over the whole run. */
+#define CURVE_POINTS 600
+/* Memory guard: frames times modes, in doubles (400 MB). */
+#define MAX_FRAME_VALUES 50000000.0
+
+struct vbi_render_track {
+    double step, t_end, span;
+    double exaggeration; /* as set: NAN for auto */
+    long expected, n_frames;
+    int modes;
+    vbi_frame_state *frames;
+    double *q;
+    double *curve_t, *curve_w;
+    long n_curve, curve_cap;
+    double curve_step;
+    double peak; /* largest |deflection| seen at mid-span or under an axle */
+    double still_t;        /* time of the still, NAN if none asked */
+    bool have_still;
+    vbi_frame_state still; /* its state, q in still_q */
+    double *still_q;
+};
+
+long vbi_render_frame_count(double t_end, double fps, double time_scale)
+{
+    if (!(t_end >= 0) || !(fps > 0) || !(time_scale > 0)) return 0;
+    /* the 1e-9 keeps a t_end that is a whole number of frame steps from
+     * losing its last frame to rounding */
+    return (long)floor(t_end * fps / time_scale + 1e-9) + 1;
+}
+
+vbi_status vbi_render_track_create(const vbi_model *m, const vbi_render_settings *rs,
+                                   vbi_render_track **out, char *err, size_t errsz)
+{
+    *out = NULL;
+    if (!(rs->fps > 0) || !isfinite(rs->fps))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.fps must be > 0 (got %g)", rs->fps);
+    if (!(rs->time_scale > 0) || !isfinite(rs->time_scale))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.time_scale must be > 0 (got %g)",
+                        rs->time_scale);
+    long count = vbi_render_frame_count(m->t_end, rs->fps, rs->time_scale);
+    if ((double)count * (m->modes > 0 ? m->modes : 1) > MAX_FRAME_VALUES || count <= 0)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "render.fps: %g frames/s over a %g s run (time_scale %g) gives %ld frames, too many",
+                        rs->fps, m->t_end, rs->time_scale, count);
+    vbi_render_track *tr = calloc(1, sizeof *tr);
+    if (!tr) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    tr->step = rs->time_scale / rs->fps;
+    tr->t_end = m->t_end;
+    tr->span = m->span;
+    tr->exaggeration = rs->exaggeration;
+    tr->expected = count;
+    tr->modes = m->modes;
+    tr->curve_step = m->t_end > 0 ? m->t_end / CURVE_POINTS : 1.0;
+    tr->still_t = NAN;
+    tr->frames = calloc((size_t)count, sizeof *tr->frames);
+    tr->still_q = calloc((size_t)(m->modes > 0 ? m->modes : 1), sizeof *tr->still_q);
+    tr->q = calloc((size_t)count * (size_t)(m->modes > 0 ? m->modes : 1), sizeof *tr->q);
+    if (!tr->frames || !tr->q || !tr->still_q) {
+        vbi_render_track_free(tr);
+        return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld frames", count);
+    }
+    *out = tr;
+    return VBI_OK;
+}
+
+static void note_peak(vbi_render_track *tr, const vbi_sample *s)
+{
+    double p = fabs(s->w_mid);
+    for (int i = 0; i < VBI_AXLES; i++)
+        if (s->on_bridge[i] && fabs(s->road[i]) > p) p = fabs(s->road[i]);
+    if (isfinite(p) && p > tr->peak) tr->peak = p;
+}
+
+static void copy_state(vbi_frame_state *f, double *q, int modes, const vbi_sample *s)
+{
+    *f = (vbi_frame_state){.t = s->t, .kin = s->kin, .w_mid = s->w_mid, .u_body = s->u_body,
+                           .theta = s->theta, .modes = modes, .q = q};
+    for (int i = 0; i < VBI_AXLES; i++) {
+        f->u[i] = s->u[i];
+        f->road[i] = s->road[i];
+        f->contact_force[i] = s->contact_force[i];
+        f->on_bridge[i] = s->on_bridge[i];
+    }
+    int n = s->modes < modes ? s->modes : modes;
+    for (int k = 0; k < n; k++) q[k] = s->q[k];
+}
+
+static int add_frame(vbi_render_track *tr, const vbi_sample *s)
+{
+    if (tr->n_frames >= tr->expected) return 0;
+    double tk = (double)tr->n_frames * tr->step;
+    /* only samples on the frame grid; the sampler's extra sample at t_end is
+     * not a frame unless it falls on the grid */
+    if (fabs(s->t - tk) > 1e-6 * tr->step) return 0;
+    copy_state(&tr->frames[tr->n_frames], tr->q + (size_t)tr->n_frames * (size_t)tr->modes,
+               tr->modes, s);
+    tr->n_frames++;
+    note_peak(tr, s);
+    return 0;
+}
+
+static int add_curve(vbi_render_track *tr, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    if (tr->n_curve == tr->curve_cap) {
+        long cap = tr->curve_cap ? 2 * tr->curve_cap : CURVE_POINTS + 8;
+        double *t = realloc(tr->curve_t, (size_t)cap * sizeof *t);
+        if (t) tr->curve_t = t;
+        double *w = t ? realloc(tr->curve_w, (size_t)cap * sizeof *w) : NULL;
+        if (!w) { vbi_fail(msg, msgsz, VBI_ERR_MEMORY, "out of memory for the render curve"); return 1; }
+        tr->curve_w = w;
+        tr->curve_cap = cap;
+    }
+    /* keep the curve increasing in time (samplers may repeat t_end) */
+    if (tr->n_curve && s->t <= tr->curve_t[tr->n_curve - 1]) return 0;
+    tr->curve_t[tr->n_curve] = s->t;
+    tr->curve_w[tr->n_curve] = s->w_mid;
+    tr->n_curve++;
+    note_peak(tr, s);
+    return 0;
+}
+
+static int frame_sampler(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    (void)msg;
+    (void)msgsz;
+    return add_frame(user, s);
+}
+
+static int curve_sampler(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    return add_curve(user, s, msg, msgsz);
+}
+
+static int still_sampler(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    (void)msg;
+    (void)msgsz;
+    vbi_render_track *tr = user;
+    if (!tr->have_still && fabs(s->t - tr->still_t) <= 1e-9 * fmax(1.0, fabs(tr->still_t))) {
+        copy_state(&tr->still, tr->still_q, tr->modes, s);
+        tr->have_still = true;
+    }
+    return 0;
+}
+
+vbi_sampler vbi_render_track_still_sampler(vbi_render_track *tr, double t)
+{
+    tr->still_t = t;
+    tr->have_still = false;
+    /* one sample at t: a step longer than the run */
+    return (vbi_sampler){.t0 = t, .step = 2.0 * (tr->t_end + 1.0), .fn = still_sampler, .user = tr};
+}
+
+const vbi_frame_state *vbi_render_track_still(const vbi_render_track *tr)
+{
+    return tr->have_still ? &tr->still : NULL;
+}
+
+void vbi_render_track_samplers(vbi_render_track *tr, vbi_sampler out[2])
+{
+    out[0] = (vbi_sampler){.t0 = 0.0, .step = tr->step, .fn = frame_sampler, .user = tr};
+    out[1] = (vbi_sampler){.t0 = 0.0, .step = tr->curve_step, .fn = curve_sampler, .user = tr};
+}
+
+int vbi_render_track_add(vbi_render_track *tr, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    add_frame(tr, s);
+    return add_curve(tr, s, msg, msgsz);
+}
+
+vbi_status vbi_render_track_finish(const vbi_render_track *tr, char *err, size_t errsz)
+{
+    if (tr->n_frames != tr->expected)
+        return vbi_fail(err, errsz, VBI_ERR_RENDER,
+                        "recorded %ld of %ld frames (the solver's samples missed the frame times)",
+                        tr->n_frames, tr->expected);
+    return VBI_OK;
+}
+
+long vbi_render_track_frames(const vbi_render_track *tr)
+{
+    return tr->n_frames;
+}
+
+const vbi_frame_state *vbi_render_track_frame(const vbi_render_track *tr, long i)
+{
+    return i >= 0 && i < tr->n_frames ? &tr->frames[i] : NULL;
+}
+
+const vbi_frame_state *vbi_render_track_frame_at(const vbi_render_track *tr, double t)
+{
+    if (tr->n_frames == 0) return NULL;
+    long i = lround(t / tr->step);
+    if (i < 0) i = 0;
+    if (i >= tr->n_frames) i = tr->n_frames - 1;
+    return &tr->frames[i];
+}
+
+/* Rounds down to 1, 2 or 5 times a power of ten. */
+static double nice_floor(double v)
+{
+    double mag = pow(10.0, floor(log10(v)));
+    double f = v / mag;
+    return (f >= 5 ? 5 : f >= 2 ? 2 : 1) * mag;
+}
+
+double vbi_render_track_exaggeration(const vbi_render_track *tr)
+{
+    if (isfinite(tr->exaggeration) && tr->exaggeration > 0) return tr->exaggeration;
+    if (!(tr->peak > 0)) return 1.0;
+    double e = nice_floor(0.05 * tr->span / tr->peak);
+    return e < 1.0 ? 1.0 : e;
+}
+
+long render_track_curve(const vbi_render_track *tr, const double **t, const double **w)
+{
+    *t = tr->curve_t;
+    *w = tr->curve_w;
+    return tr->n_curve;
+}
+
+double render_track_t_end(const vbi_render_track *tr)
+{
+    return tr->t_end;
+}
+
+void vbi_render_track_free(vbi_render_track *tr)
+{
+    if (!tr) return;
+    free(tr->frames);
+    free(tr->q);
+    free(tr->curve_t);
+    free(tr->curve_w);
+    free(tr->still_q);
+    free(tr);
+}
