@@ -95,6 +95,27 @@ typedef struct vbi_render_settings {
     bool force_arrows;    /* draw contact-force arrows */
 } vbi_render_settings;
 
+typedef enum vbi_study_axis { VBI_AXIS_TIME = 0, VBI_AXIS_FRONT_POSITION = 1 } vbi_study_axis;
+
+/* A study: one crossing per value of one key, drawn as one figure. The
+ * values stay text here; each is applied with vbi_case_set("vary=value"),
+ * so it is parsed and checked exactly as that key is. */
+typedef struct vbi_study_settings {
+    char vary[64];         /* "section.key"; empty: the case is no study */
+    char values[1024];     /* comma-separated, as written in the file */
+    char title[VBI_TITLE_SIZE];
+    vbi_study_axis x_axis;
+} vbi_study_settings;
+
+typedef struct vbi_report_settings {
+    bool animate;          /* embed an animation of this crossing in the report */
+} vbi_report_settings;
+
+typedef struct vbi_figure_settings {
+    int width, height;     /* px, at scale 1 */
+    int scale;             /* 1 for screen, 2 for print */
+} vbi_figure_settings;
+
 typedef struct vbi_case {
     char title[VBI_TITLE_SIZE];
     vbi_bridge bridge;
@@ -104,6 +125,9 @@ typedef struct vbi_case {
     vbi_solver_settings solver;
     vbi_output_settings output;
     vbi_render_settings render;
+    vbi_study_settings study;
+    vbi_report_settings report;
+    vbi_figure_settings figure;
 
     /* Where each key got its value, for messages: the file and line, or
      * "--set" with line 0; keys never set keep line -1 (the default). */

@@ -16,6 +16,7 @@
 static const char *const method_names[] = {"erk", "bdf", NULL};
 static const char *const backend_names[] = {"auto", "osmesa", "egl", NULL};
 static const char *const antialias_names[] = {"analytic", "msaa", NULL};
+static const char *const axis_names[] = {"time", "front_position", NULL};
 
 #define POS RANGE_LO_OPEN, 0, 0       /* > 0 */
 #define NONNEG RANGE_LO, 0, 0         /* >= 0 */
@@ -108,6 +109,24 @@ static const key_def key_table[] = {
      "analytic (shader coverage, fast) or msaa (4x multisampling)"},
     {"render", "force_arrows", KEY_BOOL, OFF(render.force_arrows), NULL, ANY, "",
      "draw contact-force arrows"},
+
+    {"study", "vary", KEY_STRING, OFF(study.vary), NULL, ANY, "",
+     "key varied by the study, e.g. motion.a"},
+    {"study", "values", KEY_STRING, OFF(study.values), NULL, ANY, "",
+     "its values, comma-separated"},
+    {"study", "title", KEY_STRING, OFF(study.title), NULL, ANY, "", "figure title"},
+    {"study", "x_axis", KEY_ENUM, OFF(study.x_axis), axis_names, ANY, "",
+     "time or front_position"},
+
+    {"report", "animate", KEY_BOOL, OFF(report.animate), NULL, ANY, "",
+     "embed an animation of this crossing in the report"},
+
+    {"figure", "width", KEY_INT, OFF(figure.width), NULL, RANGE_LO | RANGE_HI, 200, 8000, "px",
+     "figure width at scale 1"},
+    {"figure", "height", KEY_INT, OFF(figure.height), NULL, RANGE_LO | RANGE_HI, 150, 8000, "px",
+     "figure height at scale 1"},
+    {"figure", "scale", KEY_INT, OFF(figure.scale), NULL, RANGE_LO | RANGE_HI, 1, 2, "",
+     "1 for screen, 2 for print"},
 };
 
 #define N_KEYS ((int)(sizeof key_table / sizeof key_table[0]))
@@ -161,6 +180,7 @@ void vbi_case_defaults(vbi_case *c)
     c->render = (vbi_render_settings){.backend = VBI_BACKEND_AUTO, .width = 1280, .height = 720,
                                       .fps = 30.0, .time_scale = 1.0, .exaggeration = NAN,
                                       .antialias = VBI_AA_ANALYTIC, .force_arrows = true};
+    c->figure = (vbi_figure_settings){.width = 1600, .height = 1000, .scale = 1};
     for (int i = 0; i < VBI_MAX_KEYS; i++) c->key_line[i] = -1;
 }
 
@@ -223,6 +243,21 @@ static const char *expected_text(const key_def *k, char *buf, size_t bufsz)
     return "?";
 }
 
+/* Buffer size of a text key's field. */
+static size_t string_capacity(const key_def *k)
+{
+    if (k->offset == OFF(study.vary)) return sizeof(((vbi_case *)0)->study.vary);
+    if (k->offset == OFF(study.values)) return sizeof(((vbi_case *)0)->study.values);
+    return VBI_TITLE_SIZE;
+}
+
+/* Shortest of %.15g and %.17g that reads back as v. */
+static void format_exact(char *out, size_t outsz, double v)
+{
+    snprintf(out, outsz, "%.15g", v);
+    if (strtod(out, NULL) != v) snprintf(out, outsz, "%.17g", v);
+}
+
 /* Parses text into the key's field of c; returns 0, or -1 with *why set. */
 static int parse_value(vbi_case *c, const key_def *k, const char *text, const char **why)
 {
@@ -250,8 +285,8 @@ static int parse_value(vbi_case *c, const key_def *k, const char *text, const ch
             if (strcmp(text, k->names[i]) == 0) { *(int *)field = i; return 0; }
         return -1;
     case KEY_STRING: {
-        size_t n = strlen(text);
-        if (n >= VBI_TITLE_SIZE) { *why = "longer than 127 bytes"; return -1; }
+        size_t n = strlen(text), size = string_capacity(k);
+        if (n >= size) { *why = "too long"; return -1; }
         memcpy(field, text, n + 1);
         return 0;
     }
@@ -350,7 +385,7 @@ static int on_ini_entry(void *user, const char *section, const char *name, const
         if (!known_section)
             vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
                      "%s:%d: unknown section [%s]; sections are case, bridge, vehicle, "
-                     "motion, physics, solver, output, render",
+                     "motion, physics, solver, output, render, study, report, figure",
                      ps->path, ps->section_line, section);
         else
             vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
@@ -453,11 +488,11 @@ vbi_status vbi_case_get(const vbi_case *c, const char *name, char *out, size_t o
     const key_def *k = &key_table[idx];
     const char *field = (const char *)c + k->offset;
     switch (k->type) {
-    case KEY_DOUBLE: snprintf(out, outsz, "%.17g", *(const double *)field); break;
+    case KEY_DOUBLE: format_exact(out, outsz, *(const double *)field); break;
     case KEY_AUTO_DOUBLE: {
         double v = *(const double *)field;
         if (isnan(v)) snprintf(out, outsz, "auto");
-        else snprintf(out, outsz, "%.17g", v);
+        else format_exact(out, outsz, v);
         break;
     }
     case KEY_INT: snprintf(out, outsz, "%d", *(const int *)field); break;
@@ -469,8 +504,12 @@ vbi_status vbi_case_get(const vbi_case *c, const char *name, char *out, size_t o
         size_t used = 0;
         out[0] = '\0';
         for (int i = 0; i < c->output.n_probes; i++)
-            used += (size_t)snprintf(out + used, used < outsz ? outsz - used : 0, "%s%.17g",
-                                     i ? ", " : "", c->output.probes[i]);
+        {
+            char num[32];
+            format_exact(num, sizeof num, c->output.probes[i]);
+            used += (size_t)snprintf(out + used, used < outsz ? outsz - used : 0, "%s%s",
+                                     i ? ", " : "", num);
+        }
         break;
     }
     }
