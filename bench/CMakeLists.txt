@@ -2,6 +2,8 @@
 add_executable(bench_solver bench_solver.c)
 target_link_libraries(bench_solver PRIVATE vbi)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+foreach(dir render report regress)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
