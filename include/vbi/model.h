@@ -78,6 +78,14 @@ typedef struct vbi_segment {
  * default end time does not exist, e.g. a vehicle that never reaches the span. */
 vbi_status vbi_model_init(vbi_model *m, const vbi_case *c, char *err, size_t errsz);
 
+/* Absolute-tolerance scale of each state variable: 1 for displacements and
+ * the pitch, and for each rate the natural frequency of its coordinate
+ * (omega_n for q_n', sqrt(k/m) of the uncoupled vehicle coordinate), so one
+ * atol in metres asks the same accuracy of a displacement and of its rate
+ * over one radian of its motion. Without it the rates of high modes would
+ * be resolved far below the accuracy of their tiny displacements. */
+void vbi_model_tolerance_scales(const vbi_model *m, double *scale);
+
 /* Number of state variables, 8 + 2N. */
 int vbi_model_state_size(const vbi_model *m);
 

@@ -143,6 +143,30 @@ vbi_status vbi_model_init(vbi_model *m, const vbi_case *c, char *err, size_t err
     return VBI_OK;
 }
 
+/* sqrt(k/m), or the fundamental frequency of the beam when the coordinate
+ * has no stiffness of its own (a moving-force run with tyre stiffness 0). */
+static double uncoupled_frequency(const vbi_model *m, double stiffness, double mass)
+{
+    double w = sqrt(stiffness / mass);
+    return w > m->omega[0] ? w : m->omega[0];
+}
+
+void vbi_model_tolerance_scales(const vbi_model *m, double *scale)
+{
+    for (int i = 0; i < VBI_VEHICLE_DOFS; i++) scale[i] = 1.0;
+    for (int i = 0; i < VBI_AXLES; i++)
+        scale[VBI_VEHICLE_DOFS + i] = uncoupled_frequency(
+            m, m->suspension_stiffness[i] + m->tyre_stiffness[i], m->axle_mass[i]);
+    const double *ks = m->suspension_stiffness, *d = m->cg_distance;
+    scale[VBI_VEHICLE_DOFS + 2] = uncoupled_frequency(m, ks[0] + ks[1], m->body_mass);
+    scale[VBI_VEHICLE_DOFS + 3] =
+        uncoupled_frequency(m, ks[0] * d[0] * d[0] + ks[1] * d[1] * d[1], m->pitch_inertia);
+    for (int n = 0; n < m->modes; n++) {
+        scale[2 * VBI_VEHICLE_DOFS + n] = 1.0;
+        scale[2 * VBI_VEHICLE_DOFS + m->modes + n] = m->omega[n];
+    }
+}
+
 int vbi_model_state_size(const vbi_model *m)
 {
     return 2 * VBI_VEHICLE_DOFS + 2 * m->modes;

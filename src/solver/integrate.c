@@ -55,6 +55,16 @@ static void keep_error(int code, const char *module, const char *function, char 
 
 /* ---- integrator set-up, one per method ---------------------------------- */
 
+/* atol times each state's scale (vbi_model_tolerance_scales), in run->unit,
+ * which SUNDIALS copies. */
+static N_Vector absolute_tolerances(run_data *run, double atol)
+{
+    double *a = N_VGetArrayPointer(run->unit);
+    vbi_model_tolerance_scales(run->m, a);
+    for (int i = 0; i < run->n; i++) a[i] *= atol;
+    return run->unit;
+}
+
 static vbi_status start_integrator(run_data *run, double t0, double rtol, double atol, char *err,
                                    size_t errsz)
 {
@@ -67,7 +77,7 @@ static vbi_status start_integrator(run_data *run, double t0, double rtol, double
             ERKStepSetUserData(run->mem, run);
             /* measured on the paper case: fewest steps of ARKODE's tables */
             ERKStepSetTableNum(run->mem, ARKODE_DORMAND_PRINCE_7_4_5);
-            rc = ERKStepSStolerances(run->mem, rtol, atol);
+            rc = ERKStepSVtolerances(run->mem, rtol, absolute_tolerances(run, atol));
         } else {
             rc = ERKStepReInit(run->mem, rhs, t0, run->y);
         }
@@ -79,7 +89,7 @@ static vbi_status start_integrator(run_data *run, double t0, double rtol, double
             CVodeSetErrHandlerFn(run->mem, keep_error, run);
             rc = CVodeInit(run->mem, rhs, t0, run->y);
             if (rc == 0) rc = CVodeSetUserData(run->mem, run);
-            if (rc == 0) rc = CVodeSStolerances(run->mem, rtol, atol);
+            if (rc == 0) rc = CVodeSVtolerances(run->mem, rtol, absolute_tolerances(run, atol));
             if (rc == 0) {
                 run->jac = SUNDenseMatrix(run->n, run->n, run->ctx);
                 run->lin = SUNLinSol_Dense(run->y, run->jac, run->ctx);
