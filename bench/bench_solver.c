@@ -1,5 +1,5 @@
 /* Solver benchmark: wall time of one paper crossing (3 modes, rtol 1e-8,
- * history.csv written) and of a 200-mode crossing with each method.
+ * history.csv written), of 200-mode crossings, and ERK against BDF.
  * Reported, not asserted: run it on a quiet machine and compare ratios.
  *     build/bench/bench_solver [repeats]                                  */
 #include <math.h>
@@ -75,14 +75,20 @@ int main(int argc, char **argv)
     if (!mkdtemp(dir)) return 1;
     const char *paper[] = {"solver.rtol=1e-8", NULL};
     const char *paper_bdf[] = {"solver.rtol=1e-8", "solver.method=bdf", NULL};
-    const char *modes200_erk[] = {"bridge.modes=200", "solver.method=erk", NULL};
-    const char *modes200_bdf[] = {"bridge.modes=200", "solver.method=bdf", NULL};
-    printf("vbi solver benchmark (paper vehicle, v0 = 20 m/s, a = 0; history.csv and summary.json written)\n");
+    const char *modes200[] = {"bridge.modes=200", NULL};
+    const char *modes200_damped[] = {"bridge.modes=200", "bridge.damping_ratio=0.02", NULL};
+    const char *modes50_damped_erk[] = {"bridge.modes=50", "bridge.damping_ratio=0.02", NULL};
+    const char *modes50_damped_bdf[] = {"bridge.modes=50", "bridge.damping_ratio=0.02",
+                                        "solver.method=bdf", NULL};
     measure("paper crossing, 3 modes, erk, rtol 1e-8", paper, dir, repeats);
     measure("paper crossing, 3 modes, bdf, rtol 1e-8", paper_bdf, dir, repeats);
-    int heavy = repeats / 10 > 3 ? repeats / 10 : 3;
-    measure("200 modes, erk, rtol 1e-8", modes200_erk, dir, heavy);
-    measure("200 modes, bdf, rtol 1e-8", modes200_bdf, dir, heavy);
+    /* Many modes: the undamped beam's highest mode limits explicit steps; CVODE's
+     * BDF resolves the same oscillations with more, costlier steps (dense LU of
+     * Debian's unoptimised SUNDIALS), so it is timed at 50 modes only. */
+    measure("200 modes, erk, undamped", modes200, dir, 1);
+    measure("200 modes, erk, zeta 0.02", modes200_damped, dir, 1);
+    measure("50 modes, erk, zeta 0.02", modes50_damped_erk, dir, 1);
+    measure("50 modes, bdf, zeta 0.02", modes50_damped_bdf, dir, 1);
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     return system(cmd) == 0 ? 0 : 1;

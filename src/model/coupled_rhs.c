@@ -39,6 +39,31 @@ static void mode_shapes(const vbi_model *m, double x, double *phi, double *slope
     }
 }
 
+/* The deck under one axle in one pass of the mode recurrence: deflection Y,
+ * its rate, its slope Y', and the mode shapes at x (kept for the loads). */
+static void deck_under_axle(const vbi_model *m, double x, const double *q, const double *q_rate,
+                            double *phi, double *Y, double *Y_rate, double *Y_slope)
+{
+    const double k = M_PI / m->span;
+    const double s1 = sin(k * x), c1 = cos(k * x), two_c1 = 2.0 * c1;
+    double s_prev = 0.0, c_prev = 1.0, s = s1, c = c1;
+    double y = 0.0, y_rate = 0.0, slope = 0.0;
+    for (int n = 0; n < m->modes; n++) {
+        phi[n] = s;
+        y += s * q[n];
+        y_rate += s * q_rate[n];
+        slope += (n + 1) * c * q[n];
+        double s_next = two_c1 * s - s_prev, c_next = two_c1 * c - c_prev;
+        s_prev = s;
+        c_prev = c;
+        s = s_next;
+        c = c_next;
+    }
+    *Y = y;
+    *Y_rate = y_rate;
+    *Y_slope = k * slope;
+}
+
 /* Fills the axle states; phi[axle] receives the mode shapes at on-span axles. */
 static void axle_states_with_shapes(const vbi_model *m, const vbi_segment *seg, double t,
                                     const double *y, vbi_axle_state ax[VBI_AXLES],
@@ -56,14 +81,8 @@ static void axle_states_with_shapes(const vbi_model *m, const vbi_segment *seg, 
         s->on_bridge = seg->on_bridge[i];
         s->road = s->road_rate = s->deck_slope = 0.0;
         if (s->on_bridge) {
-            double slope_shape[VBI_MAX_MODES];
-            mode_shapes(m, s->x, phi[i], slope_shape);
-            double Y = 0.0, Y_rate = 0.0, Y_slope = 0.0;
-            for (int n = 0; n < N; n++) {
-                Y += phi[i][n] * q[n];
-                Y_rate += phi[i][n] * q_rate[n];
-                Y_slope += slope_shape[n] * q[n];
-            }
+            double Y, Y_rate, Y_slope;
+            deck_under_axle(m, s->x, q, q_rate, phi[i], &Y, &Y_rate, &Y_slope);
             s->road = Y;
             s->road_rate = Y_rate + (m->convective_term ? v * Y_slope : 0.0);
             s->deck_slope = Y_slope;

@@ -30,7 +30,7 @@ static uint64_t scaled_mantissa(double v, int e)
     if (shift >= 0 && shift <= 22) scaled = v * pow10[shift];
     else if (shift < 0 && -shift <= 22) scaled = v / pow10[-shift];
     else scaled = v * pow(10.0, shift);
-    return (uint64_t)llround(scaled);
+    return (uint64_t)(scaled + 0.5); /* scaled > 0: round half up */
 }
 
 static int format_number(double v, char *out)
@@ -39,7 +39,10 @@ static int format_number(double v, char *out)
     if (v == 0.0) { *p++ = '0'; return 1; }
     if (!isfinite(v)) return sprintf(out, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
     if (v < 0.0) { *p++ = '-'; v = -v; }
-    int e = (int)floor(log10(v));
+    /* decimal exponent from the binary one: off by at most one, fixed below */
+    int e2;
+    frexp(v, &e2);
+    int e = (int)floor((e2 - 1) * 0.30102999566398120);
     uint64_t mant = scaled_mantissa(v, e);
     /* log10 can be off by one next to a power of ten */
     if (mant >= 10000000000ULL) mant = scaled_mantissa(v, ++e);

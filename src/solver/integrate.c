@@ -77,6 +77,10 @@ static vbi_status start_integrator(run_data *run, double t0, double rtol, double
             ERKStepSetUserData(run->mem, run);
             /* measured on the paper case: fewest steps of ARKODE's tables */
             ERKStepSetTableNum(run->mem, ARKODE_DORMAND_PRINCE_7_4_5);
+            /* quartic Hermite dense output: the order of Dormand-Prince's own
+             * continuous extension; the quintic costs four more RHS calls
+             * at every sample */
+            ERKStepSetInterpolantDegree(run->mem, 4);
             rc = ERKStepSVtolerances(run->mem, rtol, absolute_tolerances(run, atol));
         } else {
             rc = ERKStepReInit(run->mem, rhs, t0, run->y);
