@@ -15,6 +15,8 @@ static const command commands[] = {
     {"run", cmd_run, "simulate a crossing: history.csv and summary.json"},
     {"render", cmd_render, "draw the crossing off-screen: PNG frames (and an MP4 with --video)"},
     {"keys", cmd_keys, "list every case-file key with its unit and meaning"},
+    {"imgdiff", cmd_imgdiff, "compare two images perceptually (exit 0 same, 1 different, 2 error)"},
+    {"regress", cmd_regress, "compare a directory of images with baselines: HTML and JUnit report"},
 };
 
 static void usage(FILE *out)

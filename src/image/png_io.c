@@ -9,20 +9,22 @@
 
 /* libpng reports errors by longjmp; its message is kept for ours. */
 typedef struct png_errctx {
-    char message[256];
+    char message[512];
+    char warning[200]; /* the last warning often says why the error came */
 } png_errctx;
 
 static void on_png_error(png_structp png, png_const_charp msg)
 {
     png_errctx *e = png_get_error_ptr(png);
-    snprintf(e->message, sizeof e->message, "%s", msg);
+    if (e->warning[0]) snprintf(e->message, sizeof e->message, "%s (%s)", msg, e->warning);
+    else snprintf(e->message, sizeof e->message, "%s", msg);
     png_longjmp(png, 1);
 }
 
 static void on_png_warning(png_structp png, png_const_charp msg)
 {
-    (void)png;
-    (void)msg;
+    png_errctx *e = png_get_error_ptr(png);
+    snprintf(e->warning, sizeof e->warning, "%s", msg);
 }
 
 static vbi_status write_rows(FILE *f, png_bytep *rows, int width, int height, png_errctx *e)
@@ -70,7 +72,7 @@ vbi_status vbi_png_write_rgba(const char *path, const unsigned char *rgba, int w
     vbi_atomic_file af;
     vbi_status st = vbi_atomic_open(&af, path, err, errsz);
     if (st) { free(rows); return st; }
-    png_errctx e = {{0}};
+    png_errctx e = {{0}, {0}};
     st = write_rows(af.f, rows, width, height, &e);
     free(rows);
     if (st) {
@@ -98,6 +100,8 @@ static vbi_status read_file(FILE *f, vbi_image *img, png_errctx *e)
         return VBI_ERR_IO;
     }
     png_init_io(png, f);
+    /* bound the size from the header before anything is allocated */
+    png_set_user_limits(png, VBI_IMAGE_MAX_SIDE, VBI_IMAGE_MAX_SIDE);
     png_read_info(png, info);
     /* normalise every 8-bit (or lower, or 16-bit) layout to RGBA8 */
     png_set_expand(png);
@@ -107,6 +111,8 @@ static vbi_status read_file(FILE *f, vbi_image *img, png_errctx *e)
     png_read_update_info(png, info);
     img->width = (int)png_get_image_width(png, info);
     img->height = (int)png_get_image_height(png, info);
+    if ((long)img->width * img->height > VBI_IMAGE_MAX_PIXELS)
+        png_error(png, "more pixels than the limit of 64 M");
     img->rgba = malloc((size_t)img->width * (size_t)img->height * 4);
     rows = malloc((size_t)img->height * sizeof *rows);
     if (!img->rgba || !rows) png_error(png, "out of memory");
@@ -123,7 +129,7 @@ vbi_status vbi_png_read(const char *path, vbi_image *img, char *err, size_t errs
     memset(img, 0, sizeof *img);
     FILE *f = fopen(path, "rb");
     if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "%s: cannot open", path);
-    png_errctx e = {{0}};
+    png_errctx e = {{0}, {0}};
     vbi_status st = read_file(f, img, &e);
     fclose(f);
     if (st) return vbi_fail(err, errsz, st, "%s: not a readable PNG: %s", path, e.message);
