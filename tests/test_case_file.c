@@ -78,6 +78,49 @@ static void values_and_overrides(void)
     remove(path);
 }
 
+typedef struct extra_keys {
+    int taken, line;
+    char last[64];
+} extra_keys;
+
+static int take_sweep(void *user, const char *section, const char *key, const char *value,
+                      int line, char *err, size_t errsz)
+{
+    extra_keys *ek = user;
+    if (strcmp(section, "sweep") != 0) return 0;
+    if (strcmp(value, "bad") == 0) { snprintf(err, errsz, "bad range"); return -1; }
+    ek->taken++;
+    ek->line = line;
+    snprintf(ek->last, sizeof ek->last, "%s", key);
+    return 1;
+}
+
+static void sections_for_other_readers(void)
+{
+    char path[] = "/tmp/vbi_test_extra_XXXXXX";
+    int fd = mkstemp(path);
+    close(fd);
+    write_file(path, "[bridge]\nspan = 60\n[sweep]\nmotion.v0 = 5:50:0.5\nmotion.a = -8:8:1\n");
+    vbi_case c;
+    char err[VBI_ERRMSG_SIZE];
+    extra_keys ek = {0};
+    vbi_case_defaults(&c);
+    CHECK(vbi_case_load_with(&c, path, take_sweep, &ek, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(ek.taken == 2 && ek.line == 5 && strcmp(ek.last, "motion.a") == 0, "extra section keys");
+    CHECK(c.bridge.span == 60.0, "case keys still read");
+    vbi_case_defaults(&c);
+    CHECK(vbi_case_load(&c, path, err, sizeof err) == VBI_ERR_INPUT && strstr(err, "[sweep]"),
+          "without a reader the section is unknown: %s", err);
+    write_file(path, "[sweep]\nmotion.v0 = bad\n");
+    vbi_case_defaults(&c);
+    char where[600];
+    snprintf(where, sizeof where, "%s:2", path);
+    CHECK(vbi_case_load_with(&c, path, take_sweep, &ek, err, sizeof err) == VBI_ERR_INPUT &&
+              strstr(err, where) && strstr(err, "bad range"),
+          "the reader's message with file and line: %s", err);
+    remove(path);
+}
+
 static void default_end_times(void)
 {
     vbi_case c;
@@ -100,5 +143,6 @@ int main(void)
     paper_file_matches_defaults();
     values_and_overrides();
     default_end_times();
+    sections_for_other_readers();
     return test_report("test_case_file");
 }

@@ -143,6 +143,18 @@ void vbi_case_defaults(vbi_case *c);
  * keys and malformed values fail with "FILE:LINE: section.key ...". */
 vbi_status vbi_case_load(vbi_case *c, const char *path, char *err, size_t errsz);
 
+/* A reader of one section the case table does not know (e.g. [sweep]):
+ * called for each key of such a section with its file line. Returns 1 if it
+ * took the key, 0 if the section is not its own (the load then fails with
+ * "unknown section"), or -1 after writing a message to err. */
+typedef int (*vbi_case_section_fn)(void *user, const char *section, const char *key,
+                                   const char *value, int line, char *err, size_t errsz);
+
+/* vbi_case_load, handing the keys of sections outside the case table to
+ * extra (which may be NULL). */
+vbi_status vbi_case_load_with(vbi_case *c, const char *path, vbi_case_section_fn extra,
+                              void *user, char *err, size_t errsz);
+
 /* Applies one "section.key=value" override (as given to --set). */
 vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t errsz);
 

@@ -329,6 +329,8 @@ typedef struct parse_state {
     bool line_too_long;
     bool failed;
     bool seen[VBI_MAX_KEYS];
+    vbi_case_section_fn extra;
+    void *extra_user;
     char *err;
     size_t errsz;
 } parse_state;
@@ -382,6 +384,18 @@ static int on_ini_entry(void *user, const char *section, const char *name, const
     if (idx < 0) {
         bool known_section = false;
         for (int i = 0; i < N_KEYS; i++) known_section |= strcmp(key_table[i].section, section) == 0;
+        int taken = 0;
+        if (!known_section && ps->extra) {
+            char msg[VBI_ERRMSG_SIZE] = "rejected";
+            taken = ps->extra(ps->extra_user, section, name, value, ps->line, msg, sizeof msg);
+            if (taken > 0) return 1;
+            if (taken < 0) {
+                vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT, "%s: [%s] %s: %s", where, section,
+                         name, msg);
+                ps->failed = true;
+                return 0;
+            }
+        }
         if (!known_section)
             vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
                      "%s:%d: unknown section [%s]; sections are case, bridge, vehicle, "
@@ -421,11 +435,18 @@ static void title_from_path(vbi_case *c, const char *path)
 
 vbi_status vbi_case_load(vbi_case *c, const char *path, char *err, size_t errsz)
 {
+    return vbi_case_load_with(c, path, NULL, NULL, err, errsz);
+}
+
+vbi_status vbi_case_load_with(vbi_case *c, const char *path, vbi_case_section_fn extra,
+                              void *user, char *err, size_t errsz)
+{
     FILE *f = fopen(path, "r");
     if (!f)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "cannot open case file '%s': %s", path,
                         strerror(errno));
-    parse_state ps = {.c = c, .path = path, .file = f, .err = err, .errsz = errsz};
+    parse_state ps = {.c = c, .path = path, .file = f, .err = err, .errsz = errsz,
+                      .extra = extra, .extra_user = user};
     snprintf(c->source, sizeof c->source, "%s", path);
     title_from_path(c, path);
     int rc = ini_parse_stream(counting_reader, &ps, on_ini_entry, &ps);
