@@ -115,12 +115,21 @@ void vbi_renderer_deck_pixel(const vbi_renderer *r, double x, double deflection,
 /* Frees r and its context (NULL is fine). */
 void vbi_renderer_free(vbi_renderer *r);
 
+/* Receives frame `frame` (0-based) as width x height RGBA8, bottom-up rows
+ * as GL returns them, on one of vbi_render_frames' worker threads: frames
+ * arrive concurrently and out of order, each exactly once. A non-zero
+ * status (with err) stops the rendering. */
+typedef vbi_status (*vbi_frame_sink)(void *user, long frame, const unsigned char *rgba, int width,
+                                     int height, char *err, size_t errsz);
+
 /* Where and how vbi_render_frames writes. */
 typedef struct vbi_render_output {
     const char *dir;        /* frames go to DIR/frame_00001.png ... */
     const char *video_path; /* if not NULL, also an H.264 MP4 through ffmpeg */
     int threads;            /* PNG encoders; 0 means the number of CPUs */
     bool write_png;         /* false: render and read back only (benchmarks) */
+    vbi_frame_sink sink;    /* if not NULL, frames go to it instead of PNG files */
+    void *sink_user;
 } vbi_render_output;
 
 /* Seconds spent in each stage of vbi_render_frames (wall clock on the

@@ -34,6 +34,7 @@ int cli_exit_code(vbi_status st);
 int cmd_run(int argc, char **argv);
 int cmd_keys(int argc, char **argv);
 int cmd_render(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 int cmd_imgdiff(int argc, char **argv);
 int cmd_regress(int argc, char **argv);
 

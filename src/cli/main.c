@@ -14,6 +14,7 @@ typedef struct command {
 static const command commands[] = {
     {"run", cmd_run, "simulate a crossing: history.csv and summary.json"},
     {"render", cmd_render, "draw the crossing off-screen: PNG frames (and an MP4 with --video)"},
+    {"report", cmd_report, "figure report of case files and studies: one self-contained HTML file"},
     {"keys", cmd_keys, "list every case-file key with its unit and meaning"},
     {"imgdiff", cmd_imgdiff, "compare two images perceptually (exit 0 same, 1 different, 2 error)"},
     {"regress", cmd_regress, "compare a directory of images with baselines: HTML and JUnit report"},

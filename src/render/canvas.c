@@ -196,6 +196,61 @@ void canvas_dashed(canvas *cv, float x0, float y0, float x1, float y1, float wid
     }
 }
 
+/* Appends point (x, y) to the dash being built, flushing it as a stroke when
+ * it ends; run holds the dash's points. */
+typedef struct dash_run {
+    float *xy;
+    int n;
+} dash_run;
+
+static void dash_flush(canvas *cv, dash_run *run, float width, rgba8 c)
+{
+    if (run->n >= 2) canvas_stroke(cv, run->xy, run->n, width, c, false);
+    run->n = 0;
+}
+
+static void dash_point(dash_run *run, float x, float y)
+{
+    run->xy[2 * run->n] = x;
+    run->xy[2 * run->n + 1] = y;
+    run->n++;
+}
+
+void canvas_stroke_dashed(canvas *cv, const float *xy, int n, float width, rgba8 c,
+                          const float *pattern, int n_pattern)
+{
+    float period = 0;
+    for (int i = 0; i < n_pattern; i++) period += pattern[i] > 0 ? pattern[i] : 0;
+    if (n_pattern < 2 || n_pattern % 2 || !(period > 0)) { canvas_stroke(cv, xy, n, width, c, false); return; }
+    if (n < 2) return;
+    /* a dash holds at most every input point plus its two ends */
+    dash_run run = {malloc(((size_t)n + 2) * 2 * sizeof(float)), 0};
+    if (!run.xy) { cv->out_of_memory = true; return; }
+    int k = 0;                  /* current pattern entry; even entries draw */
+    float left = pattern[0] > 0 ? pattern[0] : 0; /* length still to go in entry k */
+    dash_point(&run, xy[0], xy[1]);
+    for (int i = 0; i + 1 < n; i++) {
+        float x0 = xy[2 * i], y0 = xy[2 * i + 1], x1 = xy[2 * i + 2], y1 = xy[2 * i + 3];
+        float len = sqrtf((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0)), done = 0;
+        while (len - done > left) {
+            done += left;
+            float f = done / len, x = x0 + (x1 - x0) * f, y = y0 + (y1 - y0) * f;
+            if (k % 2 == 0) {
+                dash_point(&run, x, y); /* a dash ends here */
+                dash_flush(cv, &run, width, c);
+            } else {
+                dash_point(&run, x, y); /* a gap ends: the next dash starts here */
+            }
+            k = (k + 1) % n_pattern;
+            left = pattern[k] > 0 ? pattern[k] : 0;
+        }
+        left -= len - done;
+        if (k % 2 == 0) dash_point(&run, x1, y1);
+    }
+    if (k % 2 == 0) dash_flush(cv, &run, width, c);
+    free(run.xy);
+}
+
 void canvas_fill(canvas *cv, const float *xy, int n, rgba8 c)
 {
     if (n < 3) return;

@@ -59,6 +59,12 @@ void canvas_line(canvas *cv, float x0, float y0, float x1, float y1, float width
 /* A dashed line: dash and gap lengths in px. */
 void canvas_dashed(canvas *cv, float x0, float y0, float x1, float y1, float width, float dash,
                    float gap, rgba8 c);
+/* A polyline with a dash pattern that runs on along its arc length:
+ * pattern[0] on, pattern[1] off, ... (n_pattern even, px); n_pattern 0 or a
+ * pattern summing to nothing draws it solid. Joins inside a dash are mitred
+ * as canvas_stroke's. */
+void canvas_stroke_dashed(canvas *cv, const float *xy, int n, float width, rgba8 c,
+                          const float *pattern, int n_pattern);
 /* A convex polygon, edges antialiased by a one-pixel fringe of its colour. */
 void canvas_fill(canvas *cv, const float *xy, int n, rgba8 c);
 /* An axis-aligned rectangle without antialiasing (pixel-aligned backgrounds). */

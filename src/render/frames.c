@@ -30,6 +30,8 @@ typedef struct pool {
     int q_head, q_count;
     bool closing;
     const char *dir;
+    vbi_frame_sink sink;
+    void *sink_user;
     int width, height;
     vbi_status status; /* first failure */
     char err[VBI_ERRMSG_SIZE];
@@ -45,6 +47,7 @@ static double now_seconds(void)
 
 static vbi_status encode(pool *p, const slot *s, char *err, size_t errsz)
 {
+    if (p->sink) return p->sink(p->sink_user, s->frame, s->pixels, p->width, p->height, err, errsz);
     char name[64], path[VBI_PATH_SIZE + 64];
     snprintf(name, sizeof name, "frame_%05ld.png", s->frame + 1);
     vbi_status st = vbi_join_path(path, sizeof path, p->dir, name, err, errsz);
@@ -182,6 +185,8 @@ static vbi_status pool_start(pool *p, const vbi_renderer *r, const vbi_render_ou
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->changed, NULL);
     p->dir = out->dir;
+    p->sink = out->sink;
+    p->sink_user = out->sink_user;
     p->width = r->rs.width;
     p->height = r->rs.height;
     p->n_slots = workers + 2;
@@ -195,7 +200,7 @@ static vbi_status pool_start(pool *p, const vbi_renderer *r, const vbi_render_ou
         if (!p->slots[i].pixels) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for frames");
     }
     *started = 0;
-    for (int i = 0; out->write_png && i < workers; i++) {
+    for (int i = 0; (out->write_png || out->sink) && i < workers; i++) {
         if (pthread_create(&threads[i], NULL, worker, p) != 0)
             return vbi_fail(err, errsz, VBI_ERR_RENDER, "cannot start an encoding thread");
         ++*started;
@@ -233,7 +238,8 @@ static vbi_status render_all(vbi_renderer *r, const vbi_render_track *tr, const 
     size_t bytes = (size_t)r->rs.width * (size_t)r->rs.height * 4;
     for (long i = 0; i < n; i++) {
         double t0 = now_seconds();
-        int s = out->write_png ? free_slot(p) : 0;
+        bool encode_it = out->write_png || out->sink;
+        int s = encode_it ? free_slot(p) : 0;
         double t1 = now_seconds();
         vbi_status st = pool_failure(p, err, errsz);
         if (st) return st;
@@ -244,7 +250,7 @@ static vbi_status render_all(vbi_renderer *r, const vbi_render_track *tr, const 
         if (vid->pipe && fwrite(p->slots[s].pixels, 1, bytes, vid->pipe) != bytes)
             return vbi_fail(err, errsz, VBI_ERR_IO, "writing frames to ffmpeg failed");
         double t4 = now_seconds();
-        if (out->write_png) submit(p, s, i);
+        if (encode_it) submit(p, s, i);
         stats->wait += t1 - t0;
         stats->draw += t3 - t2;
         stats->video += t4 - t3;
@@ -262,7 +268,7 @@ vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
     memset(stats, 0, sizeof *stats);
     double start = now_seconds();
     vbi_status st = VBI_OK;
-    if (out->write_png) st = vbi_make_dirs(out->dir, err, errsz);
+    if (out->write_png && !out->sink) st = vbi_make_dirs(out->dir, err, errsz);
     if (st) return st;
     video vid;
     memset(&vid, 0, sizeof vid);

@@ -62,6 +62,7 @@ void plot_begin(plot *p, canvas *cv, const text_atlas *ta, plot_rect r)
     p->area = (plot_rect){r.x + left, r.y + top, r.w - left - right, r.h - top - bottom};
     p->x = (plot_axis){0, 1, plot_nice_ticks(0, 1, 6), ""};
     p->y = p->x;
+    p->line_scale = 1.0f;
 }
 
 void plot_set_x(plot *p, double lo, double hi, const char *label)
@@ -101,14 +102,14 @@ static void tick_labels(plot *p)
     for (int i = 0; i < p->x.ticks.count; i++) {
         double v = p->x.ticks.first + i * p->x.ticks.step;
         float x = plot_px(p, v);
-        canvas_line(p->cv, x, a.y + a.h, x, a.y + a.h - tick, 1.0f, INK);
+        canvas_line(p->cv, x, a.y + a.h, x, a.y + a.h - tick, p->line_scale, INK);
         plot_format_tick(v, p->x.ticks.decimals, buf, sizeof buf);
         text_draw(ta, p->cv, TEXT_SMALL, x, a.y + a.h + 1.25f * em, buf, INK, 0.5f);
     }
     for (int i = 0; i < p->y.ticks.count; i++) {
         double v = p->y.ticks.first + i * p->y.ticks.step;
         float y = plot_py(p, v);
-        canvas_line(p->cv, a.x, y, a.x + tick, y, 1.0f, INK);
+        canvas_line(p->cv, a.x, y, a.x + tick, y, p->line_scale, INK);
         plot_format_tick(v, p->y.ticks.decimals, buf, sizeof buf);
         text_draw(ta, p->cv, TEXT_SMALL, a.x - 0.4f * em, y + 0.36f * em, buf, INK, 1.0f);
     }
@@ -121,24 +122,22 @@ void plot_axes(plot *p)
     float em = (float)ta->styles[TEXT_SMALL].px;
     for (int i = 0; i < p->x.ticks.count; i++) {
         float x = plot_px(p, p->x.ticks.first + i * p->x.ticks.step);
-        canvas_line(p->cv, x, a.y, x, a.y + a.h, 1.0f, GRID);
+        canvas_line(p->cv, x, a.y, x, a.y + a.h, p->line_scale, GRID);
     }
     for (int i = 0; i < p->y.ticks.count; i++) {
         float y = plot_py(p, p->y.ticks.first + i * p->y.ticks.step);
-        canvas_line(p->cv, a.x, y, a.x + a.w, y, 1.0f, GRID);
+        canvas_line(p->cv, a.x, y, a.x + a.w, y, p->line_scale, GRID);
     }
     float box[8] = {a.x, a.y, a.x + a.w, a.y, a.x + a.w, a.y + a.h, a.x, a.y + a.h};
-    canvas_stroke(p->cv, box, 4, 1.2f, INK, true);
+    canvas_stroke(p->cv, box, 4, 1.2f * p->line_scale, INK, true);
     tick_labels(p);
     text_draw(ta, p->cv, TEXT_SMALL, a.x + 0.5f * a.w, a.y + a.h + 2.6f * em, p->x.label, INK, 0.5f);
     text_draw_up(ta, p->cv, TEXT_SMALL, p->outer.x + 1.0f * em, a.y + 0.5f * a.h, p->y.label, INK);
 }
 
-void plot_curve(plot *p, const double *x, const double *y, int n, rgba8 c, float width)
+/* The points of a curve inside the x range, in px; returns how many. */
+static int curve_pixels(const plot *p, const double *x, const double *y, int n, float *xy)
 {
-    if (n < 2) return;
-    float *xy = malloc((size_t)n * 2 * sizeof *xy);
-    if (!xy) { p->cv->out_of_memory = true; return; }
     int m = 0;
     for (int i = 0; i < n; i++) {
         if (x[i] < p->x.lo || x[i] > p->x.hi || !isfinite(y[i])) continue;
@@ -146,8 +145,23 @@ void plot_curve(plot *p, const double *x, const double *y, int n, rgba8 c, float
         xy[2 * m + 1] = plot_py(p, y[i]);
         m++;
     }
-    canvas_stroke(p->cv, xy, m, width, c, false);
+    return m;
+}
+
+void plot_curve_dashed(plot *p, const double *x, const double *y, int n, rgba8 c, float width,
+                       const float *dash, int n_dash)
+{
+    if (n < 2) return;
+    float *xy = malloc((size_t)n * 2 * sizeof *xy);
+    if (!xy) { p->cv->out_of_memory = true; return; }
+    int m = curve_pixels(p, x, y, n, xy);
+    canvas_stroke_dashed(p->cv, xy, m, width, c, dash, dash ? n_dash : 0);
     free(xy);
+}
+
+void plot_curve(plot *p, const double *x, const double *y, int n, rgba8 c, float width)
+{
+    plot_curve_dashed(p, x, y, n, c, width, NULL, 0);
 }
 
 void plot_vline(plot *p, double x, rgba8 c, float width, bool dashed)
@@ -176,7 +190,7 @@ void plot_dot(plot *p, double x, double y, float radius, rgba8 c)
 void plot_legend(plot *p, const plot_legend_entry *entries, int n, plot_legend_place place)
 {
     const text_atlas *ta = p->ta;
-    float em = (float)ta->styles[TEXT_SMALL].px, line = 1.45f * em, sample = 2.0f * em;
+    float em = (float)ta->styles[TEXT_SMALL].px, sample = 2.0f * em;
     if (place == PLOT_LEGEND_ABOVE) {
         /* one row, right-aligned over the data area, outside it */
         float x = p->area.x + p->area.w, cy = p->outer.y - 0.45f * em;
@@ -190,17 +204,47 @@ void plot_legend(plot *p, const plot_legend_entry *entries, int n, plot_legend_p
         }
         return;
     }
-    float w = 0;
-    for (int i = 0; i < n; i++) w = fmaxf(w, text_width(ta, TEXT_SMALL, entries[i].label));
-    w += sample + 1.6f * em;
-    float h = line * (float)n + 0.6f * em;
-    float x = p->area.x + p->area.w - w - 0.6f * em, y = p->area.y + 0.6f * em;
+    float w, h;
+    plot_legend_size(p, entries, n, &w, &h);
+    plot_legend_at(p, entries, n, p->area.x + p->area.w - w - 0.6f * em, p->area.y + 0.6f * em);
+}
+
+/* The legend's line sample length and widest label, px. */
+static void legend_metrics(const plot *p, const plot_legend_entry *entries, int n, float *sample,
+                           float *wide)
+{
+    const text_atlas *ta = p->ta;
+    float em = (float)ta->styles[TEXT_SMALL].px;
+    *sample = 2.0f * em;
+    *wide = 0;
+    for (int i = 0; i < n; i++) {
+        *wide = fmaxf(*wide, text_width(ta, TEXT_SMALL, entries[i].label));
+        if (entries[i].dash) *sample = 3.2f * em; /* room for a whole dash pattern */
+    }
+}
+
+void plot_legend_size(const plot *p, const plot_legend_entry *entries, int n, float *w, float *h)
+{
+    float em = (float)p->ta->styles[TEXT_SMALL].px, sample, wide;
+    legend_metrics(p, entries, n, &sample, &wide);
+    *w = wide + sample + 1.6f * em;
+    *h = 1.45f * em * (float)n + 0.6f * em;
+}
+
+void plot_legend_at(plot *p, const plot_legend_entry *entries, int n, float x, float y)
+{
+    const text_atlas *ta = p->ta;
+    float em = (float)ta->styles[TEXT_SMALL].px, line = 1.45f * em, w, h, sample, wide;
+    plot_legend_size(p, entries, n, &w, &h);
+    legend_metrics(p, entries, n, &sample, &wide);
     canvas_rect(p->cv, x, y, w, h, PAPER);
     float box[8] = {x, y, x + w, y, x + w, y + h, x, y + h};
-    canvas_stroke(p->cv, box, 4, 1.0f, (rgba8){190, 190, 190, 255}, true);
+    canvas_stroke(p->cv, box, 4, p->line_scale, (rgba8){190, 190, 190, 255}, true);
     for (int i = 0; i < n; i++) {
         float cy = y + 0.3f * em + line * ((float)i + 0.5f);
-        canvas_line(p->cv, x + 0.5f * em, cy, x + 0.5f * em + sample, cy, entries[i].width, entries[i].color);
+        float seg[4] = {x + 0.5f * em, cy, x + 0.5f * em + sample, cy};
+        canvas_stroke_dashed(p->cv, seg, 2, entries[i].width, entries[i].color, entries[i].dash,
+                             entries[i].dash ? entries[i].n_dash : 0);
         text_draw(ta, p->cv, TEXT_SMALL, x + sample + 1.0f * em, cy + 0.36f * em, entries[i].label, INK, 0);
     }
 }

@@ -40,12 +40,15 @@ typedef struct plot {
     plot_rect outer; /* everything, labels included */
     plot_rect area;  /* the data area inside the axes */
     plot_axis x, y;
+    float line_scale; /* widths of the grid, box and ticks; plot_begin sets 1 */
 } plot;
 
 typedef struct plot_legend_entry {
     const char *label;
     rgba8 color;
     float width;
+    const float *dash; /* optional dash pattern (canvas_stroke_dashed), NULL: solid */
+    int n_dash;
 } plot_legend_entry;
 
 /* Ticks for [lo, hi] at a 1-2-5 step giving at most max_ticks of them. */
@@ -73,6 +76,10 @@ void plot_axes(plot *p);
 /* A polyline through n points, clipped to the data area's x range. */
 void plot_curve(plot *p, const double *x, const double *y, int n, rgba8 c, float width);
 
+/* As plot_curve, with a dash pattern (px, on/off pairs) running along it. */
+void plot_curve_dashed(plot *p, const double *x, const double *y, int n, rgba8 c, float width,
+                       const float *dash, int n_dash);
+
 /* A vertical line at x across the data area (a time cursor). */
 void plot_vline(plot *p, double x, rgba8 c, float width, bool dashed);
 
@@ -89,5 +96,11 @@ typedef enum plot_legend_place {
 
 /* A legend of n line samples and labels. */
 void plot_legend(plot *p, const plot_legend_entry *entries, int n, plot_legend_place place);
+
+/* Size in px of the boxed legend plot_legend_at draws. */
+void plot_legend_size(const plot *p, const plot_legend_entry *entries, int n, float *w, float *h);
+
+/* The boxed legend with its top left corner at (x, y) px. */
+void plot_legend_at(plot *p, const plot_legend_entry *entries, int n, float x, float y);
 
 #endif

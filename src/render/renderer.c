@@ -230,7 +230,7 @@ static void draw_inset_static(vbi_renderer *r, const vbi_render_track *tr)
     plot_axes(&in.p);
     plot_hline(&in.p, 0, PANEL_EDGE, 1.0f, false);
     plot_curve(&in.p, in.t, in.wmm, (int)in.n, FAINT, 1.6f);
-    plot_legend_entry legend[2] = {{"whole run", FAINT, 1.6f}, {"so far", BOLD, 2.2f}};
+    plot_legend_entry legend[2] = {{"whole run", FAINT, 1.6f, NULL, 0}, {"so far", BOLD, 2.2f, NULL, 0}};
     plot_legend(&in.p, legend, 2, PLOT_LEGEND_ABOVE);
     text_draw(&r->ta, &r->cv, TEXT_NORMAL, r->plot_box.x + 4 * (float)r->k, r->plot_box.y + 16 * (float)r->k,
               "Mid-span deflection", INK, 0);

@@ -1,0 +1,83 @@
+/* vbi/figure.h: line figures drawn by vbi's own off-screen renderer.
+ *
+ * A figure is a title, two labelled axes with nice ticks and a grid, and up
+ * to VBI_FIGURE_MAX_CURVES curves, each in its own colour-blind-safe colour
+ * (Okabe-Ito) and its own dash pattern, named in a legend placed in the
+ * corner the curves leave most empty. It is drawn by the same plotter, canvas
+ * and text atlas as the frames' inset (src/render/plot.c), in a GL context of
+ * its own, so it needs no case, run or report:
+ *
+ *     vbi_figure_renderer *fr;
+ *     vbi_figure_curve c = {"a = 9 m/s²", t, w_mm, n};
+ *     vbi_figure f = {.title = "Mid-span deflection", .x_label = "time t (s)",
+ *                     .y_label = "w (mm)", .x_lo = NAN, .x_hi = NAN,
+ *                     .width = 1600, .height = 1000, .scale = 1,
+ *                     .curves = &c, .n_curves = 1};
+ *     vbi_figure_renderer_create(VBI_BACKEND_AUTO, &fr, err, n);
+ *     vbi_figure_write_png(fr, &f, "fig.png", NULL, err, n);
+ *     vbi_figure_renderer_free(fr);
+ *
+ * A renderer owns a GL context: use it on one thread at a time. The same
+ * figure drawn twice gives the same pixels. */
+#ifndef VBI_FIGURE_H
+#define VBI_FIGURE_H
+
+#include "vbi/case.h"
+#include "vbi/image.h"
+#include "vbi/status.h"
+
+#define VBI_FIGURE_MAX_CURVES 8
+
+typedef struct vbi_figure_curve {
+    const char *label; /* UTF-8, in the legend */
+    const double *x, *y;
+    int n;
+} vbi_figure_curve;
+
+typedef struct vbi_figure {
+    const char *title;            /* UTF-8, over the plot; NULL or "" for none */
+    const char *x_label, *y_label;
+    double x_lo, x_hi;            /* NAN: the curves' own x range */
+    bool y_from_zero;             /* widen the y range to include 0 */
+    int width, height;            /* px at scale 1 (200..8000, 150..8000) */
+    int scale;                    /* 1 for screen, 2 for print: twice the pixels, same look */
+    const vbi_figure_curve *curves;
+    int n_curves;                 /* 1..VBI_FIGURE_MAX_CURVES */
+} vbi_figure;
+
+/* Where the data area landed, so a caller can place overlays (a cursor) in
+ * the image: pixels from the top left, and the data ranges at its edges. */
+typedef struct vbi_figure_layout {
+    int width, height;                     /* of the image, px */
+    double area_x, area_y, area_w, area_h; /* px, y down */
+    double x_lo, x_hi, y_lo, y_hi;
+} vbi_figure_layout;
+
+typedef struct vbi_figure_renderer vbi_figure_renderer;
+
+/* Opens a GL context for figures (backend as render.backend: auto tries EGL,
+ * then OSMesa) and compiles the shaders. */
+vbi_status vbi_figure_renderer_create(vbi_backend backend, vbi_figure_renderer **out, char *err,
+                                      size_t errsz);
+
+/* The backend in use: "osmesa" or "egl". */
+const char *vbi_figure_renderer_backend(const vbi_figure_renderer *r);
+
+/* Checks f (sizes, scale, curve count, finite ranges); the message names the
+ * offending field. */
+vbi_status vbi_figure_check(const vbi_figure *f, char *err, size_t errsz);
+
+/* Draws f into img (RGBA8, top-down rows, width*scale x height*scale; free
+ * it with vbi_image_free) and, if layout is not NULL, reports where the data
+ * area is. */
+vbi_status vbi_figure_draw(vbi_figure_renderer *r, const vbi_figure *f, vbi_image *img,
+                           vbi_figure_layout *layout, char *err, size_t errsz);
+
+/* Draws f and writes it to path as a PNG (written whole or not at all). */
+vbi_status vbi_figure_write_png(vbi_figure_renderer *r, const vbi_figure *f, const char *path,
+                                vbi_figure_layout *layout, char *err, size_t errsz);
+
+/* Frees r and its context (NULL is fine). */
+void vbi_figure_renderer_free(vbi_figure_renderer *r);
+
+#endif

@@ -1,0 +1,127 @@
+/* vbi/report.h: studies, the paper's claims, and the figure report.
+ *
+ * A study is a case file with a [study] section: one crossing per value of
+ * one key (study.vary), drawn as one figure with one curve per value. A case
+ * without [study] is a study of one crossing. vbi_report_write turns a case
+ * file or a folder of them into DIR/report.html (one self-contained file:
+ * figures, styles, script and animation frames inline), DIR/figures/ (PNG)
+ * and DIR/data/ (CSV):
+ *
+ *     vbi_report_options o = vbi_report_defaults();
+ *     vbi_report_stats s;
+ *     if (vbi_report_write("cases/li2016", "out/li2016", &o, &s, err, n)) puts(err);
+ *
+ * Nothing is left in DIR unless the whole report succeeds: it is built in a
+ * hidden ".partial" folder inside DIR and moved into place at the end. */
+#ifndef VBI_REPORT_H
+#define VBI_REPORT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "vbi/case.h"
+#include "vbi/figure.h"
+#include "vbi/solver.h"
+
+#define VBI_STUDY_MAX_VALUES VBI_FIGURE_MAX_CURVES
+#define VBI_STUDY_ID_SIZE 64
+
+/* One crossing of a study: its case, its result and its samples at
+ * output.step (the figure's curve and the data CSV). */
+typedef struct vbi_study_run {
+    char value[128];       /* the study value as written, "" for a case without [study] */
+    vbi_case c;            /* the base case with the value applied, validated */
+    vbi_run_result result;
+    double omega1;         /* fundamental circular frequency, rad/s */
+    long n;                /* samples */
+    double *t, *x_front, *v, *w_mid, *p_rear, *p_front; /* s, m, m/s, m, N, N */
+} vbi_study_run;
+
+typedef struct vbi_study {
+    char id[VBI_STUDY_ID_SIZE];  /* from the file name: [A-Za-z0-9_-], unique in a report */
+    char path[VBI_PATH_SIZE];    /* the case file */
+    char *description;           /* the file's opening comment lines, or NULL */
+    vbi_case base;               /* the case as the file gives it */
+    bool varies;                 /* has a [study] section */
+    int n_runs;
+    vbi_study_run runs[VBI_STUDY_MAX_VALUES];
+} vbi_study;
+
+/* Reads the case file at path into s: defaults, the file, then each study
+ * value applied with vbi_case_set("vary=value") and validated, and the model
+ * of each checked. Fails (VBI_ERR_INPUT) on a bad file, an unknown vary key,
+ * an empty value list or a bad value, naming the file, key and value. */
+vbi_status vbi_study_load(vbi_study *s, const char *path, char *err, size_t errsz);
+
+/* Simulates every run of n studies, in parallel on `threads` threads (0: one
+ * per CPU), each with its own solver. */
+vbi_status vbi_study_run_all(vbi_study *studies, int n, int threads, char *err, size_t errsz);
+
+/* Frees the samples and description of s (not s itself). */
+void vbi_study_free(vbi_study *s);
+
+/* ---- the paper's claims (MODEL.md C1-C4) --------------------------------- */
+
+typedef enum vbi_verdict {
+    VBI_VERDICT_UNTESTED = 0, /* the report has not the runs the claim needs */
+    VBI_VERDICT_HOLDS,
+    VBI_VERDICT_PARTLY,
+    VBI_VERDICT_FAILS
+} vbi_verdict;
+
+/* What the judge reads of a run: speed, acceleration, peak deflection. */
+typedef struct vbi_claim_point {
+    double v0, a;   /* m/s, m/s^2 */
+    double peak;    /* largest mid-span deflection over the run, m */
+} vbi_claim_point;
+
+typedef struct vbi_claim {
+    const char *id;        /* "C1" .. "C4" */
+    const char *statement; /* the paper's claim */
+    const char *rule;      /* how the verdict follows from the numbers */
+    vbi_verdict verdict;
+    char evidence[1536];   /* the numbers used, plain UTF-8 text */
+} vbi_claim;
+
+#define VBI_CLAIMS 4
+
+/* A trend counts only where a step changes the peak by more than this
+ * fraction of the series' first peak (smaller steps are "flat"). */
+#define VBI_CLAIM_TREND_TOL 0.001
+/* C2's "changes it little": the spread of peaks over a, relative to the
+ * peak at the smallest a, at most this. */
+#define VBI_CLAIM_SMALL_SPREAD 0.10
+
+/* Judges C1-C4 from n points (any order; repeated (v0, a) pairs count once,
+ * the first kept). Deterministic; the rules are in each claim's `rule`. */
+void vbi_claims_judge(const vbi_claim_point *points, int n, vbi_claim out[VBI_CLAIMS]);
+
+/* "holds", "partly", "does not hold", "not tested". */
+const char *vbi_verdict_name(vbi_verdict v);
+
+/* ---- the report ----------------------------------------------------------- */
+
+typedef struct vbi_report_options {
+    int threads;          /* simulation threads; 0: one per CPU */
+    size_t max_bytes;     /* size budget of report.html (animation frames give way) */
+    const char *command;  /* shown in the report as how it was made; NULL: none */
+} vbi_report_options;
+
+typedef struct vbi_report_stats {
+    int studies, runs, figures;
+    long frames_rendered, frames_embedded;
+    size_t html_bytes;
+    double seconds_simulate, seconds_figures, seconds_animation, seconds_total; /* not in the HTML */
+    char backend[16];
+    vbi_verdict verdicts[VBI_CLAIMS]; /* C1-C4 as the report judges them */
+} vbi_report_stats;
+
+/* Defaults: all CPUs, 25 MB. */
+vbi_report_options vbi_report_defaults(void);
+
+/* Writes the report of the case file or folder of case files (*.ini, in
+ * name order) at input into out_dir. */
+vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_report_options *o,
+                            vbi_report_stats *stats, char *err, size_t errsz);
+
+#endif

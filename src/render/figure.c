@@ -1,0 +1,287 @@
+/* Report figures: one plot filling an image, drawn by plot.c in a GL
+ * context of the figure renderer's own. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/canvas.h"
+#include "render/gl_context.h"
+#include "render/plot.h"
+#include "render/text.h"
+#include "vbi/figure.h"
+#include "vbi/image.h"
+
+struct vbi_figure_renderer {
+    const gl_backend *backend;
+    gl_context *ctx;
+    vbi_gl gl;
+    canvas cv;
+    text_atlas ta;
+    double text_scale; /* the scale ta was baked at; 0: none yet */
+};
+
+static const rgba8 INK = {25, 25, 25, 255};
+static const rgba8 ZERO_LINE = {150, 150, 150, 255};
+
+/* Okabe & Ito's colour-blind-safe palette, darkest first, yellow left out
+ * (too faint on white). */
+static const rgba8 PALETTE[VBI_FIGURE_MAX_CURVES] = {
+    {0, 114, 178, 255},  {213, 94, 0, 255},   {0, 158, 115, 255}, {204, 121, 167, 255},
+    {230, 159, 0, 255},  {86, 180, 233, 255}, {0, 0, 0, 255},     {120, 80, 40, 255}};
+
+/* Dash patterns in line widths, so a curve keeps its identity in grey print. */
+static const float DASHES[VBI_FIGURE_MAX_CURVES][4] = {
+    {0, 0, 0, 0}, {5, 2.5f, 0, 0}, {5, 2, 1, 2}, {2, 1.8f, 0, 0},
+    {0.9f, 1.6f, 0, 0}, {8, 2, 2, 2}, {9, 3, 0, 0}, {3, 1.5f, 1, 1.5f}};
+static const int N_DASH[VBI_FIGURE_MAX_CURVES] = {0, 2, 4, 2, 2, 4, 2, 4};
+
+vbi_status vbi_figure_renderer_create(vbi_backend backend, vbi_figure_renderer **out, char *err,
+                                      size_t errsz)
+{
+    *out = NULL;
+    vbi_figure_renderer *r = calloc(1, sizeof *r);
+    if (!r) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    vbi_status st = gl_context_open(backend, 16, 16, &r->backend, &r->ctx, &r->gl, err, errsz);
+    if (st) { free(r); return st; }
+    st = canvas_init(&r->cv, &r->gl, 16, 16, true, err, errsz);
+    if (st) { vbi_figure_renderer_free(r); return st; }
+    *out = r;
+    return VBI_OK;
+}
+
+const char *vbi_figure_renderer_backend(const vbi_figure_renderer *r)
+{
+    return r->backend->name;
+}
+
+void vbi_figure_renderer_free(vbi_figure_renderer *r)
+{
+    if (!r) return;
+    if (r->ctx) {
+        text_destroy(&r->ta);
+        canvas_destroy(&r->cv);
+        r->backend->destroy(r->ctx);
+    }
+    free(r);
+}
+
+vbi_status vbi_figure_check(const vbi_figure *f, char *err, size_t errsz)
+{
+    if (f->width < 200 || f->width > 8000)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure.width must be in [200, 8000] px (got %d)", f->width);
+    if (f->height < 150 || f->height > 8000)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure.height must be in [150, 8000] px (got %d)", f->height);
+    if (f->scale != 1 && f->scale != 2)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure.scale must be 1 or 2 (got %d)", f->scale);
+    if (f->n_curves < 1 || f->n_curves > VBI_FIGURE_MAX_CURVES)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "a figure takes 1 to %d curves (got %d)",
+                        VBI_FIGURE_MAX_CURVES, f->n_curves);
+    for (int i = 0; i < f->n_curves; i++)
+        if (f->curves[i].n < 0 || (f->curves[i].n > 0 && (!f->curves[i].x || !f->curves[i].y)))
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure curve %d has no data", i + 1);
+    if (!isnan(f->x_lo) && !isnan(f->x_hi) && !(f->x_hi > f->x_lo && isfinite(f->x_lo) && isfinite(f->x_hi)))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure x range [%g, %g] is empty", f->x_lo, f->x_hi);
+    return VBI_OK;
+}
+
+/* The x range: as given, or the curves' extent. */
+static void x_range(const vbi_figure *f, double *lo, double *hi)
+{
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (int i = 0; i < f->n_curves; i++)
+        for (int j = 0; j < f->curves[i].n; j++) {
+            double x = f->curves[i].x[j];
+            if (!isfinite(x)) continue;
+            *lo = fmin(*lo, x);
+            *hi = fmax(*hi, x);
+        }
+    if (!isnan(f->x_lo)) *lo = f->x_lo;
+    if (!isnan(f->x_hi)) *hi = f->x_hi;
+    if (!(*hi > *lo)) { *lo = isfinite(*lo) ? *lo : 0; *hi = *lo + 1; }
+}
+
+/* The y extent of the data inside [xlo, xhi]; plot_set_y widens it to whole
+ * ticks (padding here would cost a whole tick whenever the data ends near one). */
+static void y_range(const vbi_figure *f, double xlo, double xhi, double *lo, double *hi)
+{
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (int i = 0; i < f->n_curves; i++)
+        for (int j = 0; j < f->curves[i].n; j++) {
+            double x = f->curves[i].x[j], y = f->curves[i].y[j];
+            if (!(x >= xlo && x <= xhi) || !isfinite(y)) continue;
+            *lo = fmin(*lo, y);
+            *hi = fmax(*hi, y);
+        }
+    if (!(*hi >= *lo)) { *lo = 0; *hi = 1; }
+    if (f->y_from_zero) { *lo = fmin(*lo, 0); *hi = fmax(*hi, 0); }
+}
+
+/* How many curve points fall inside a box (px): the legend goes where this is least. */
+static long points_under(const plot *p, const vbi_figure *f, float x, float y, float w, float h)
+{
+    long n = 0;
+    for (int i = 0; i < f->n_curves; i++)
+        for (int j = 0; j < f->curves[i].n; j++) {
+            float px = plot_px(p, f->curves[i].x[j]), py = plot_py(p, f->curves[i].y[j]);
+            n += px >= x && px <= x + w && py >= y && py <= y + h;
+        }
+    return n;
+}
+
+static void draw_legend(plot *p, const vbi_figure *f, const plot_legend_entry *entries)
+{
+    float em = (float)p->ta->styles[TEXT_SMALL].px, w, h;
+    plot_legend_size(p, entries, f->n_curves, &w, &h);
+    float gap = 0.6f * em, left = p->area.x + gap, right = p->area.x + p->area.w - w - gap;
+    float top = p->area.y + gap, bottom = p->area.y + p->area.h - h - gap;
+    /* upper right first, as readers expect, unless the curves are there */
+    const float corners[4][2] = {{right, top}, {left, top}, {right, bottom}, {left, bottom}};
+    int best = 0;
+    long best_n = -1;
+    for (int c = 0; c < 4; c++) {
+        long n = points_under(p, f, corners[c][0] - gap, corners[c][1] - gap, w + 2 * gap, h + 2 * gap);
+        if (best_n < 0 || n < best_n) { best = c; best_n = n; }
+    }
+    plot_legend_at(p, entries, f->n_curves, corners[best][0], corners[best][1]);
+}
+
+/* The whole figure onto the canvas, in a W x H image whose text scale is k. */
+static void compose(vbi_figure_renderer *r, const vbi_figure *f, int W, int H, double k, plot *p)
+{
+    canvas *cv = &r->cv;
+    const text_atlas *ta = &r->ta;
+    float kf = (float)k, margin = 14 * kf;
+    float top = margin;
+    if (f->title && f->title[0]) {
+        text_draw(ta, cv, TEXT_TITLE, 0.5f * (float)W, margin + (float)ta->styles[TEXT_TITLE].ascender,
+                  f->title, INK, 0.5f);
+        top += 1.6f * (float)ta->styles[TEXT_TITLE].px;
+    }
+    plot_begin(p, cv, ta, (plot_rect){margin, top, (float)W - 2 * margin, (float)H - top - margin * 0.5f});
+    p->line_scale = kf;
+    double xlo, xhi, ylo, yhi;
+    x_range(f, &xlo, &xhi);
+    y_range(f, xlo, xhi, &ylo, &yhi);
+    plot_set_x(p, xlo, xhi, f->x_label ? f->x_label : "");
+    plot_set_y(p, ylo, yhi, f->y_label ? f->y_label : "");
+    plot_axes(p);
+    if (p->y.lo < 0 && p->y.hi > 0) plot_hline(p, 0, ZERO_LINE, kf, false);
+    float width = 2.0f * kf;
+    plot_legend_entry entries[VBI_FIGURE_MAX_CURVES];
+    float dash[VBI_FIGURE_MAX_CURVES][4];
+    /* the first curve last, so the reference (solid) line stays on top */
+    for (int i = f->n_curves - 1; i >= 0; i--) {
+        for (int d = 0; d < N_DASH[i]; d++) dash[i][d] = DASHES[i][d] * width;
+        const vbi_figure_curve *c = &f->curves[i];
+        plot_curve_dashed(p, c->x, c->y, c->n, PALETTE[i], width, N_DASH[i] ? dash[i] : NULL, N_DASH[i]);
+        entries[i] = (plot_legend_entry){c->label ? c->label : "", PALETTE[i], width,
+                                         N_DASH[i] ? dash[i] : NULL, N_DASH[i]};
+    }
+    draw_legend(p, f, entries);
+}
+
+/* Text is baked per scale; a figure of another size re-bakes it. */
+static vbi_status ensure_text(vbi_figure_renderer *r, double k, char *err, size_t errsz)
+{
+    if (r->text_scale == k) return VBI_OK;
+    text_destroy(&r->ta);
+    r->text_scale = 0;
+    vbi_status st = text_init(&r->ta, &r->gl, k, err, errsz);
+    if (st) return st;
+    r->text_scale = k;
+    r->cv.atlas = r->ta.texture;
+    r->cv.atlas_w = r->ta.width;
+    r->cv.atlas_h = r->ta.height;
+    return VBI_OK;
+}
+
+static void fill_layout(const plot *p, int W, int H, vbi_figure_layout *layout)
+{
+    if (!layout) return;
+    *layout = (vbi_figure_layout){W, H, p->area.x, p->area.y, p->area.w, p->area.h,
+                                  p->x.lo, p->x.hi, p->y.lo, p->y.hi};
+}
+
+/* Renders into a fresh framebuffer and reads it back top-down. */
+static vbi_status render_pixels(vbi_figure_renderer *r, const vbi_figure *f, int W, int H, double k,
+                                vbi_image *img, vbi_figure_layout *layout, char *err, size_t errsz)
+{
+    const vbi_gl *gl = &r->gl;
+    GLuint fbo = 0, rb = 0;
+    gl->GenFramebuffers(1, &fbo);
+    gl->GenRenderbuffers(1, &rb);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, rb);
+    gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, W, H);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    vbi_status st = VBI_OK;
+    unsigned char *up = malloc((size_t)W * (size_t)H * 4);
+    if (!up) st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for a %dx%d figure", W, H);
+    if (!st && gl->CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        st = vbi_fail(err, errsz, VBI_ERR_RENDER, "a %dx%d figure framebuffer is incomplete", W, H);
+    if (!st) {
+        gl->Viewport(0, 0, W, H);
+        gl->Disable(GL_DEPTH_TEST);
+        gl->Disable(GL_SCISSOR_TEST);
+        gl->Enable(GL_BLEND);
+        gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        gl->ClearColor(1, 1, 1, 1);
+        gl->Clear(GL_COLOR_BUFFER_BIT);
+        r->cv.width = W;
+        r->cv.height = H;
+        plot p;
+        compose(r, f, W, H, k, &p);
+        canvas_flush(&r->cv);
+        gl->BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+        r->backend->read_pixels(r->ctx, gl, W, H, up);
+        fill_layout(&p, W, H, layout);
+        GLenum e = gl->GetError();
+        if (r->cv.out_of_memory) st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory while drawing a figure");
+        else if (e != GL_NO_ERROR) st = vbi_fail(err, errsz, VBI_ERR_RENDER, "OpenGL error 0x%x drawing a figure", (unsigned)e);
+    }
+    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl->DeleteFramebuffers(1, &fbo);
+    gl->DeleteRenderbuffers(1, &rb);
+    if (st) { free(up); return st; }
+    /* GL rows run bottom-up; images here are top-down */
+    size_t stride = (size_t)W * 4;
+    for (int y = 0; y < H / 2; y++) {
+        unsigned char *a = up + (size_t)y * stride, *b = up + (size_t)(H - 1 - y) * stride;
+        for (size_t i = 0; i < stride; i++) { unsigned char t = a[i]; a[i] = b[i]; b[i] = t; }
+    }
+    *img = (vbi_image){W, H, up};
+    return VBI_OK;
+}
+
+vbi_status vbi_figure_draw(vbi_figure_renderer *r, const vbi_figure *f, vbi_image *img,
+                           vbi_figure_layout *layout, char *err, size_t errsz)
+{
+    memset(img, 0, sizeof *img);
+    vbi_status st = vbi_figure_check(f, err, errsz);
+    if (st) return st;
+    int W = f->width * f->scale, H = f->height * f->scale;
+    GLint max_rb = 0;
+    r->gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+    if (W > max_rb || H > max_rb)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure %dx%d px exceeds the GL limit %d", W, H, max_rb);
+    /* text and lines sized for a figure shown at about half its pixels */
+    double k = 1.8 * f->scale * fmin(f->width / 1600.0, f->height / 1000.0);
+    if (k < 0.6) k = 0.6;
+    st = ensure_text(r, k, err, errsz);
+    if (st) return st;
+    r->cv.out_of_memory = false;
+    return render_pixels(r, f, W, H, k, img, layout, err, errsz);
+}
+
+vbi_status vbi_figure_write_png(vbi_figure_renderer *r, const vbi_figure *f, const char *path,
+                                vbi_figure_layout *layout, char *err, size_t errsz)
+{
+    vbi_image img;
+    vbi_status st = vbi_figure_draw(r, f, &img, layout, err, errsz);
+    if (st) return st;
+    st = vbi_png_write_rgba(path, img.rgba, img.width, img.height, false, err, errsz);
+    vbi_image_free(&img);
+    return st;
+}

@@ -1,0 +1,421 @@
+/* vbi_report_write: load every study, run them all, draw the figures and the
+ * animation, judge the claims, and write the report into a hidden build
+ * folder that is moved into place only when everything succeeded. */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "report/report_internal.h"
+#include "vbi/io.h"
+
+#define BUILD_DIR_NAME ".vbi-report.partial"
+#define OLD_DIR_PREFIX ".vbi-report.old-"
+#define MAX_CASE_FILES 256
+
+vbi_report_options vbi_report_defaults(void)
+{
+    return (vbi_report_options){.threads = 0, .max_bytes = 25u * 1000u * 1000u, .command = NULL};
+}
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---- inputs -------------------------------------------------------------- */
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static bool is_case_file(const char *name)
+{
+    size_t n = strlen(name);
+    return name[0] != '.' && n > 4 && strcmp(name + n - 4, ".ini") == 0;
+}
+
+/* The case files of input: itself, or the *.ini files in it by name. */
+static vbi_status list_inputs(const char *input, char ***paths, int *n, char *err, size_t errsz)
+{
+    *paths = NULL;
+    *n = 0;
+    struct stat sb;
+    if (stat(input, &sb) != 0) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s", input, strerror(errno));
+    char **list = calloc(MAX_CASE_FILES, sizeof *list);
+    if (!list) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    *paths = list;
+    if (!S_ISDIR(sb.st_mode)) {
+        list[0] = strdup(input);
+        *n = list[0] ? 1 : 0;
+        return list[0] ? VBI_OK : vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    }
+    DIR *dir = opendir(input);
+    if (!dir) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s", input, strerror(errno));
+    struct dirent *e;
+    vbi_status st = VBI_OK;
+    while (!st && (e = readdir(dir))) {
+        if (!is_case_file(e->d_name)) continue;
+        if (*n == MAX_CASE_FILES) { st = vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: more than %d case files", input, MAX_CASE_FILES); break; }
+        size_t len = strlen(input) + strlen(e->d_name) + 2;
+        list[*n] = malloc(len);
+        if (!list[*n]) { st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); break; }
+        snprintf(list[*n], len, "%s%s%s", input, input[strlen(input) - 1] == '/' ? "" : "/", e->d_name);
+        ++*n;
+    }
+    closedir(dir);
+    if (!st && *n == 0) st = vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: no case files (*.ini) in this folder", input);
+    if (!st) qsort(list, (size_t)*n, sizeof *list, by_name);
+    return st;
+}
+
+static void free_inputs(char **paths, int n)
+{
+    for (int i = 0; paths && i < n; i++) free(paths[i]);
+    free(paths);
+}
+
+static bool id_taken(const vbi_study *s, int i)
+{
+    for (int j = 0; j < i; j++)
+        if (strcmp(s[i].id, s[j].id) == 0) return true;
+    return false;
+}
+
+/* Two files may reduce to one id ("a b.ini", "a_b.ini"): number the later ones. */
+static void unique_ids(vbi_study *s, int n)
+{
+    for (int i = 1; i < n; i++) {
+        char base[VBI_STUDY_ID_SIZE];
+        snprintf(base, sizeof base, "%.50s", s[i].id);
+        for (int k = 2; id_taken(s, i) && k < 10000; k++)
+            if (snprintf(s[i].id, sizeof s[i].id, "%s_%d", base, k) < 0) break;
+    }
+}
+
+/* ---- the build folder ----------------------------------------------------- */
+
+/* Removes a folder the report made (files in it and in its subfolders). */
+static void remove_tree(const char *path)
+{
+    DIR *dir = opendir(path);
+    if (!dir) return;
+    struct dirent *e;
+    char child[VBI_PATH_SIZE * 2];
+    while ((e = readdir(dir))) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        snprintf(child, sizeof child, "%s/%s", path, e->d_name);
+        struct stat sb;
+        if (lstat(child, &sb) == 0 && S_ISDIR(sb.st_mode)) remove_tree(child);
+        else remove(child);
+    }
+    closedir(dir);
+    rmdir(path);
+}
+
+/* Moves build/name over out/name; an old folder of that name goes away. */
+static vbi_status move_into_place(const char *build, const char *out, const char *name, bool is_dir,
+                                  char *err, size_t errsz)
+{
+    char from[VBI_PATH_SIZE * 2], to[VBI_PATH_SIZE * 2], old[VBI_PATH_SIZE * 2];
+    snprintf(from, sizeof from, "%s/%s", build, name);
+    snprintf(to, sizeof to, "%s/%s", out, name);
+    snprintf(old, sizeof old, "%s/" OLD_DIR_PREFIX "%s", out, name);
+    struct stat sb;
+    bool had_old = is_dir && stat(to, &sb) == 0;
+    if (had_old) {
+        remove_tree(old);
+        if (rename(to, old) != 0)
+            return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move the old %s aside: %s", to, strerror(errno));
+    }
+    if (rename(from, to) != 0) {
+        if (had_old) rename(old, to);
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", to, strerror(errno));
+    }
+    if (had_old) remove_tree(old);
+    return VBI_OK;
+}
+
+static vbi_status make_build_dir(const char *out, char *build, size_t buildsz, char *err, size_t errsz)
+{
+    vbi_status st = vbi_join_path(build, buildsz, out, BUILD_DIR_NAME, err, errsz);
+    if (st) return st;
+    remove_tree(build); /* a crashed earlier report's leftovers */
+    char sub[VBI_PATH_SIZE * 2];
+    st = vbi_make_dirs(build, err, errsz);
+    if (!st) st = vbi_join_path(sub, sizeof sub, build, "figures", err, errsz);
+    if (!st) st = vbi_make_dirs(sub, err, errsz);
+    if (!st) st = vbi_join_path(sub, sizeof sub, build, "data", err, errsz);
+    if (!st) st = vbi_make_dirs(sub, err, errsz);
+    return st;
+}
+
+/* ---- labels and data ------------------------------------------------------ */
+
+/* Writes v with a true minus sign. */
+static void signed_text(const char *v, char *out, size_t outsz)
+{
+    while (*v == ' ') v++;
+    if (v[0] == '-') snprintf(out, outsz, "\xe2\x88\x92%s", v + 1);
+    else snprintf(out, outsz, "%s", v);
+}
+
+static const char *key_unit(const char *key)
+{
+    const char *section, *name, *unit, *help;
+    size_t n = strcspn(key, ".");
+    for (int i = 0; vbi_case_key_info(i, &section, &name, &unit, &help); i++)
+        if (strlen(section) == n && strncmp(key, section, n) == 0 && strcmp(key + n + (key[n] == '.'), name) == 0)
+            return unit;
+    return "";
+}
+
+static void quantity(const char *key, const char *value, char *out, size_t outsz)
+{
+    char v[160];
+    signed_text(value, v, sizeof v);
+    const char *unit = strcmp(key, "motion.a") == 0 ? "m/s\xc2\xb2" : key_unit(key);
+    const char *name = strcmp(key, "motion.a") == 0 ? "a" : strcmp(key, "motion.v0") == 0 ? "v0" : key;
+    if (strcmp(unit, "m/s^2") == 0) unit = "m/s\xc2\xb2";
+    snprintf(out, outsz, "%s = %s%s%s", name, v, unit[0] ? " " : "", unit);
+}
+
+void report_run_label(const vbi_study *s, const vbi_study_run *r, char *out, size_t outsz)
+{
+    if (s->varies) { quantity(s->base.study.vary, r->value, out, outsz); return; }
+    char v0[32], a[32], q1[60], q2[60];
+    snprintf(v0, sizeof v0, "%g", r->c.motion.v0);
+    snprintf(a, sizeof a, "%g", r->c.motion.a);
+    quantity("motion.v0", v0, q1, sizeof q1);
+    quantity("motion.a", a, q2, sizeof q2);
+    if (snprintf(out, outsz, "%s, %s", q1, q2) < 0) out[0] = '\0';
+}
+
+/* A CSV field: quoted when it holds a comma, quote or line break. */
+static void csv_field(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"\r\n")) { fputs(s, f); return; }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"') fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+vbi_status report_csv_write(const vbi_study *s, const char *path, char *err, size_t errsz)
+{
+    vbi_atomic_file af;
+    vbi_status st = vbi_atomic_open(&af, path, err, errsz);
+    if (st) return st;
+    FILE *f = af.f;
+    csv_field(f, s->varies ? s->base.study.vary : "run");
+    fputs(",t_s,x_front_m,v_m_s,w_mid_mm,P_rear_kN,P_front_kN\n", f);
+    for (int i = 0; i < s->n_runs; i++) {
+        const vbi_study_run *r = &s->runs[i];
+        for (long k = 0; k < r->n; k++) {
+            csv_field(f, s->varies ? r->value : s->id);
+            fprintf(f, ",%.6f,%.6f,%.6f,%.9g,%.6f,%.6f\n", r->t[k], r->x_front[k], r->v[k], 1e3 * r->w_mid[k],
+                    1e-3 * r->p_rear[k], 1e-3 * r->p_front[k]);
+        }
+    }
+    if (ferror(f)) { vbi_atomic_abandon(&af); return vbi_fail(err, errsz, VBI_ERR_IO, "%s: write failed", path); }
+    return vbi_atomic_commit(&af, err, errsz);
+}
+
+/* ---- figures ----------------------------------------------------------- */
+
+static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const char *build,
+                              report_figure *out, char *err, size_t errsz)
+{
+    bool time_axis = !s->varies || s->base.study.x_axis == VBI_AXIS_TIME;
+    vbi_figure_curve curves[VBI_STUDY_MAX_VALUES];
+    char labels[VBI_STUDY_MAX_VALUES][160];
+    double *wmm[VBI_STUDY_MAX_VALUES] = {0};
+    vbi_status st = VBI_OK;
+    for (int i = 0; i < s->n_runs && !st; i++) {
+        const vbi_study_run *r = &s->runs[i];
+        wmm[i] = malloc((size_t)(r->n > 0 ? r->n : 1) * sizeof(double));
+        if (!wmm[i]) { st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); break; }
+        for (long k = 0; k < r->n; k++) wmm[i][k] = 1e3 * r->w_mid[k];
+        report_run_label(s, r, labels[i], sizeof labels[i]);
+        curves[i] = (vbi_figure_curve){labels[i], time_axis ? r->t : r->x_front, wmm[i], (int)r->n};
+    }
+    vbi_figure f = {
+        .title = s->base.study.title[0] ? s->base.study.title : s->base.title,
+        .x_label = time_axis ? "time t (s)" : "front axle position x_f (m)",
+        .y_label = "mid-span deflection w (mm, downward +)",
+        .x_lo = time_axis ? 0.0 : NAN, .x_hi = NAN, .y_from_zero = true,
+        .width = s->base.figure.width, .height = s->base.figure.height, .scale = s->base.figure.scale,
+        .curves = curves, .n_curves = s->n_runs};
+    snprintf(out->file, sizeof out->file, "figures/%s.png", s->id);
+    snprintf(out->data_file, sizeof out->data_file, "data/%s.csv", s->id);
+    out->time_axis = time_axis;
+    char path[VBI_PATH_SIZE * 2];
+    if (!st) st = vbi_join_path(path, sizeof path, build, out->file, err, errsz);
+    if (!st) st = vbi_figure_write_png(fr, &f, path, &out->layout, err, errsz);
+    if (st && st != VBI_ERR_MEMORY) {
+        char why[VBI_ERRMSG_SIZE];
+        snprintf(why, sizeof why, "%s", err);
+        vbi_fail(err, errsz, st, "%s: figure: %s", s->path, why);
+    }
+    for (int i = 0; i < s->n_runs; i++) free(wmm[i]);
+    return st;
+}
+
+static vbi_status draw_figures(const vbi_study *s, int n, const char *build, report_figure *figs,
+                               vbi_report_stats *stats, char *err, size_t errsz)
+{
+    vbi_figure_renderer *fr;
+    vbi_status st = vbi_figure_renderer_create(s[0].base.render.backend, &fr, err, errsz);
+    if (st) return st;
+    snprintf(stats->backend, sizeof stats->backend, "%s", vbi_figure_renderer_backend(fr));
+    for (int i = 0; i < n && !st; i++) st = draw_figure(fr, &s[i], build, &figs[i], err, errsz);
+    vbi_figure_renderer_free(fr);
+    stats->figures = st ? 0 : n;
+    return st;
+}
+
+/* ---- the whole report ---------------------------------------------------- */
+
+typedef struct report_work {
+    char **paths;
+    int n;
+    vbi_study *studies;
+    report_figure *figures;
+    report_animation *animations;
+    vbi_claim_point *points;
+} report_work;
+
+static void work_free(report_work *w)
+{
+    for (int i = 0; w->studies && i < w->n; i++) vbi_study_free(&w->studies[i]);
+    for (int i = 0; w->animations && i < w->n; i++) report_animation_free(&w->animations[i]);
+    free(w->studies);
+    free(w->figures);
+    free(w->animations);
+    free(w->points);
+    free_inputs(w->paths, w->n);
+}
+
+static vbi_status load_all(report_work *w, const char *input, char *err, size_t errsz)
+{
+    vbi_status st = list_inputs(input, &w->paths, &w->n, err, errsz);
+    if (st) return st;
+    w->studies = calloc((size_t)w->n, sizeof *w->studies);
+    w->figures = calloc((size_t)w->n, sizeof *w->figures);
+    w->animations = calloc((size_t)w->n, sizeof *w->animations);
+    w->points = calloc((size_t)w->n * VBI_STUDY_MAX_VALUES, sizeof *w->points);
+    if (!w->studies || !w->figures || !w->animations || !w->points)
+        return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->paths[i], err, errsz);
+    unique_ids(w->studies, w->n);
+    return st;
+}
+
+static vbi_status write_data(const report_work *w, const char *build, char *err, size_t errsz)
+{
+    vbi_status st = VBI_OK;
+    for (int i = 0; i < w->n && !st; i++) {
+        char path[VBI_PATH_SIZE * 2], name[VBI_STUDY_ID_SIZE + 16];
+        snprintf(name, sizeof name, "data/%s.csv", w->studies[i].id);
+        st = vbi_join_path(path, sizeof path, build, name, err, errsz);
+        if (!st) st = report_csv_write(&w->studies[i], path, err, errsz);
+    }
+    return st;
+}
+
+static vbi_status make_animations(report_work *w, const vbi_report_options *o, vbi_report_stats *stats,
+                                  char *err, size_t errsz)
+{
+    vbi_status st = VBI_OK;
+    for (int i = 0; i < w->n && !st; i++) {
+        if (!w->studies[i].base.report.animate) continue;
+        /* a study animates the crossing of its first value, a plain case itself */
+        st = report_animation_make(&w->studies[i].runs[0].c, o->threads, &w->animations[i], err, errsz);
+        if (st) {
+            char why[VBI_ERRMSG_SIZE];
+            snprintf(why, sizeof why, "%s", err);
+            vbi_fail(err, errsz, st, "%s: animation: %s", w->studies[i].path, why);
+        }
+        stats->frames_rendered += w->animations[i].n_frames;
+    }
+    return st;
+}
+
+static int claim_points(const report_work *w)
+{
+    int n = 0;
+    for (int i = 0; i < w->n; i++)
+        for (int r = 0; r < w->studies[i].n_runs; r++) {
+            const vbi_study_run *run = &w->studies[i].runs[r];
+            w->points[n++] = (vbi_claim_point){run->c.motion.v0, run->c.motion.a, run->result.w_mid_max};
+        }
+    return n;
+}
+
+static vbi_status build(report_work *w, const char *input, const char *build_dir, const vbi_report_options *o,
+                        vbi_report_stats *stats, char *err, size_t errsz)
+{
+    double t0 = now_seconds();
+    vbi_status st = vbi_study_run_all(w->studies, w->n, o->threads, err, errsz);
+    double t1 = now_seconds();
+    stats->seconds_simulate = t1 - t0;
+    if (!st) st = write_data(w, build_dir, err, errsz);
+    if (!st) st = draw_figures(w->studies, w->n, build_dir, w->figures, stats, err, errsz);
+    double t2 = now_seconds();
+    stats->seconds_figures = t2 - t1;
+    if (!st) st = make_animations(w, o, stats, err, errsz);
+    stats->seconds_animation = now_seconds() - t2;
+    if (st) return st;
+    report_doc d = {.input = input, .command = o->command, .build_dir = build_dir, .studies = w->studies,
+                    .n_studies = w->n, .figures = w->figures, .animations = w->animations,
+                    .max_bytes = o->max_bytes};
+    vbi_claims_judge(w->points, claim_points(w), d.claims);
+    for (int i = 0; i < VBI_CLAIMS; i++) stats->verdicts[i] = d.claims[i].verdict;
+    char path[VBI_PATH_SIZE * 2];
+    vbi_status pst = vbi_join_path(path, sizeof path, build_dir, "report.html", err, errsz);
+    if (pst) return pst;
+    return report_html_write(&d, path, &stats->html_bytes, &stats->frames_embedded, err, errsz);
+}
+
+vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_report_options *o,
+                            vbi_report_stats *stats, char *err, size_t errsz)
+{
+    double start = now_seconds();
+    vbi_report_options defaults = vbi_report_defaults();
+    if (!o) o = &defaults;
+    vbi_report_stats local;
+    if (!stats) stats = &local;
+    memset(stats, 0, sizeof *stats);
+    report_work w = {0};
+    /* every input is read and checked before anything is written */
+    vbi_status st = load_all(&w, input, err, errsz);
+    struct stat sb;
+    bool out_existed = stat(out_dir, &sb) == 0;
+    char build_dir[VBI_PATH_SIZE * 2];
+    if (!st) st = vbi_make_dirs(out_dir, err, errsz);
+    if (!st) st = make_build_dir(out_dir, build_dir, sizeof build_dir, err, errsz);
+    bool have_build = !st;
+    if (!st) {
+        stats->studies = w.n;
+        for (int i = 0; i < w.n; i++) stats->runs += w.studies[i].n_runs;
+        st = build(&w, input, build_dir, o, stats, err, errsz);
+    }
+    if (!st) st = move_into_place(build_dir, out_dir, "figures", true, err, errsz);
+    if (!st) st = move_into_place(build_dir, out_dir, "data", true, err, errsz);
+    if (!st) st = move_into_place(build_dir, out_dir, "report.html", false, err, errsz);
+    if (have_build) remove_tree(build_dir);
+    if (st && !out_existed) rmdir(out_dir); /* only if empty: nothing of ours is left */
+    work_free(&w);
+    stats->seconds_total = now_seconds() - start;
+    return st;
+}

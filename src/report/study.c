@@ -1,0 +1,290 @@
+/* Studies: a case file's [study] values applied one by one, and all runs of
+ * a report simulated in parallel (each run its own model and solver). */
+#include <ctype.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "vbi/report.h"
+
+#define MAX_THREADS 64
+
+/* The id of a study: its file name without directory and extension, reduced
+ * to characters that are safe in file names and HTML ids. */
+static void study_id(const char *path, char *id, size_t idsz)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t n = strcspn(base, ".");
+    size_t k = 0;
+    for (size_t i = 0; i < n && k + 1 < idsz; i++) {
+        unsigned char ch = (unsigned char)base[i];
+        id[k++] = (isalnum(ch) || ch == '-' || ch == '_') ? (char)ch : '_';
+    }
+    if (k == 0) id[k++] = 's';
+    id[k] = '\0';
+}
+
+/* The comment lines (';' or '#') the file opens with, without their markers:
+ * the author's account of the case, shown in the report. */
+static char *opening_comment(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return NULL;
+    char line[1024];
+    size_t len = 0, cap = 0;
+    char *text = NULL;
+    while (fgets(line, sizeof line, f)) {
+        const char *p = line;
+        while (*p == ' ' || *p == '\t') p++;
+        if (*p != ';' && *p != '#') break;
+        p++;
+        if (*p == ' ') p++;
+        size_t n = strcspn(p, "\r\n");
+        if (len + n + 2 > cap) {
+            cap = (len + n + 2) * 2;
+            char *t = realloc(text, cap);
+            if (!t) { free(text); fclose(f); return NULL; }
+            text = t;
+        }
+        memcpy(text + len, p, n);
+        len += n;
+        text[len++] = '\n';
+        text[len] = '\0';
+    }
+    fclose(f);
+    return text;
+}
+
+/* Splits the raw value list into trimmed items; fails on an empty item. */
+static vbi_status split_values(const vbi_study *s, char items[][128], int *n, char *err, size_t errsz)
+{
+    const char *p = s->base.study.values;
+    *n = 0;
+    const char *q = p;
+    while (isspace((unsigned char)*q)) q++;
+    if (*q == '\0')
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values is empty: give the values of %s, e.g. values = 0, 9, 12",
+                        s->path, s->base.study.vary);
+    for (;;) {
+        size_t len = strcspn(p, ",");
+        while (len > 0 && isspace((unsigned char)*p)) { p++; len--; }
+        size_t t = len;
+        while (t > 0 && isspace((unsigned char)p[t - 1])) t--;
+        if (t == 0)
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values: value %d of %s is empty", s->path,
+                            *n + 1, s->base.study.vary);
+        if (*n == VBI_STUDY_MAX_VALUES)
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values: more than %d values of %s (one figure holds %d curves)",
+                            s->path, VBI_STUDY_MAX_VALUES, s->base.study.vary, VBI_STUDY_MAX_VALUES);
+        if (t >= sizeof items[0])
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values: value %d of %s is too long", s->path,
+                            *n + 1, s->base.study.vary);
+        memcpy(items[*n], p, t);
+        items[*n][t] = '\0';
+        ++*n;
+        p += len;
+        if (*p != ',') break;
+        p++;
+    }
+    return VBI_OK;
+}
+
+/* One value (NULL: none, the case as it is) applied to a copy of the base case, parsed and checked as the
+ * key itself would be, and its model derived. */
+static vbi_status apply_value(const vbi_study *s, const char *value, vbi_study_run *run, char *err,
+                              size_t errsz)
+{
+    char assignment[256], why[VBI_ERRMSG_SIZE];
+    run->c = s->base;
+    snprintf(run->value, sizeof run->value, "%s", value ? value : "");
+    vbi_status st = VBI_OK;
+    if (value) {
+        snprintf(assignment, sizeof assignment, "%s=%s", s->base.study.vary, value);
+        st = vbi_case_set(&run->c, assignment, why, sizeof why);
+    }
+    if (!st) st = vbi_case_validate(&run->c, why, sizeof why);
+    vbi_model m;
+    if (!st) st = vbi_model_init(&m, &run->c, why, sizeof why);
+    if (st && value)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values: %s = '%s' is not usable: %s", s->path,
+                        s->base.study.vary, value, why);
+    if (st) return vbi_fail(err, errsz, st, "%s", why);
+    run->omega1 = m.omega[0];
+    return VBI_OK;
+}
+
+static vbi_status check_vary(const vbi_study *s, char *err, size_t errsz)
+{
+    const char *vary = s->base.study.vary;
+    const char *dot = strchr(vary, '.');
+    if (!dot || strncmp(vary, "study.", 6) == 0)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "%s: study.vary = '%s': must name a case key as section.key (e.g. motion.a), not a study key",
+                        s->path, vary);
+    char probe[128];
+    if (vbi_case_get(&s->base, vary, probe, sizeof probe) != VBI_OK)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.vary = '%s': no such key (see 'vbi keys')", s->path,
+                        vary);
+    return VBI_OK;
+}
+
+vbi_status vbi_study_load(vbi_study *s, const char *path, char *err, size_t errsz)
+{
+    memset(s, 0, sizeof *s);
+    snprintf(s->path, sizeof s->path, "%s", path);
+    study_id(path, s->id, sizeof s->id);
+    vbi_case_defaults(&s->base);
+    vbi_status st = vbi_case_load(&s->base, path, err, errsz);
+    if (st) return st;
+    s->description = opening_comment(path);
+    const vbi_study_settings *ss = &s->base.study;
+    bool has_values = strspn(ss->values, " \t") != strlen(ss->values);
+    if (!ss->vary[0] && has_values)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values is given but study.vary is not", path);
+    s->varies = ss->vary[0] != '\0';
+    if (!s->varies) {
+        s->n_runs = 1;
+        return apply_value(s, NULL, &s->runs[0], err, errsz);
+    }
+    st = check_vary(s, err, errsz);
+    char items[VBI_STUDY_MAX_VALUES][128];
+    int n = 0;
+    if (!st) st = split_values(s, items, &n, err, errsz);
+    for (int i = 0; !st && i < n; i++) st = apply_value(s, items[i], &s->runs[i], err, errsz);
+    if (!st) s->n_runs = n;
+    return st;
+}
+
+void vbi_study_free(vbi_study *s)
+{
+    for (int i = 0; i < s->n_runs; i++) {
+        vbi_study_run *r = &s->runs[i];
+        free(r->t);
+        free(r->x_front);
+        free(r->v);
+        free(r->w_mid);
+        free(r->p_rear);
+        free(r->p_front);
+        r->t = r->x_front = r->v = r->w_mid = r->p_rear = r->p_front = NULL;
+        r->n = 0;
+    }
+    free(s->description);
+    s->description = NULL;
+}
+
+/* ---- running ------------------------------------------------------------- */
+
+/* Sampler: one row of the run's curve. Arrays are sized for the run. */
+typedef struct recorder {
+    vbi_study_run *run;
+    long cap;
+} recorder;
+
+static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    recorder *rec = user;
+    vbi_study_run *r = rec->run;
+    if (r->n > 0 && s->t <= r->t[r->n - 1]) return 0; /* t_end may come twice */
+    if (r->n == rec->cap) {
+        vbi_fail(msg, msgsz, VBI_ERR_MEMORY, "more samples than the run's length allows");
+        return 1;
+    }
+    long i = r->n++;
+    r->t[i] = s->t;
+    r->x_front[i] = s->kin.x[VBI_FRONT];
+    r->v[i] = s->kin.v;
+    r->w_mid[i] = s->w_mid;
+    r->p_rear[i] = s->contact_force[VBI_REAR];
+    r->p_front[i] = s->contact_force[VBI_FRONT];
+    return 0;
+}
+
+static vbi_status simulate_run(vbi_study_run *r, char *err, size_t errsz)
+{
+    vbi_model m;
+    vbi_status st = vbi_model_init(&m, &r->c, err, errsz);
+    if (st) return st;
+    recorder rec = {r, (long)(m.t_end / r->c.output.step) + 8};
+    double **arrays[] = {&r->t, &r->x_front, &r->v, &r->w_mid, &r->p_rear, &r->p_front};
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
+        *arrays[i] = malloc((size_t)rec.cap * sizeof(double));
+        if (!*arrays[i]) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld samples", rec.cap);
+    }
+    vbi_sampler s = {.t0 = 0.0, .step = r->c.output.step, .fn = record, .user = &rec};
+    return vbi_simulate_case(&r->c, &m, &s, 1, &r->result, err, errsz);
+}
+
+typedef struct job_list {
+    pthread_mutex_t lock;
+    vbi_study *studies;
+    int n_studies;
+    int next_study, next_run; /* the next run to hand out */
+    vbi_status status;        /* the first failure */
+    char err[VBI_ERRMSG_SIZE];
+} job_list;
+
+/* Hands out the next run, or NULL when all are taken or one failed. */
+static vbi_study_run *take(job_list *j, const vbi_study **study)
+{
+    vbi_study_run *r = NULL;
+    pthread_mutex_lock(&j->lock);
+    while (!j->status && j->next_study < j->n_studies) {
+        vbi_study *s = &j->studies[j->next_study];
+        if (j->next_run < s->n_runs) {
+            r = &s->runs[j->next_run++];
+            *study = s;
+            break;
+        }
+        j->next_study++;
+        j->next_run = 0;
+    }
+    pthread_mutex_unlock(&j->lock);
+    return r;
+}
+
+static void *worker(void *arg)
+{
+    job_list *j = arg;
+    const vbi_study *s;
+    vbi_study_run *r;
+    while ((r = take(j, &s))) {
+        char err[VBI_ERRMSG_SIZE];
+        vbi_status st = simulate_run(r, err, sizeof err);
+        if (!st) continue;
+        pthread_mutex_lock(&j->lock);
+        if (!j->status) {
+            j->status = st;
+            if (s->varies)
+                snprintf(j->err, sizeof j->err, "%.300s: %s = %.100s: %.500s", s->path, s->base.study.vary, r->value, err);
+            else
+                snprintf(j->err, sizeof j->err, "%.300s: %.600s", s->path, err);
+        }
+        pthread_mutex_unlock(&j->lock);
+    }
+    return NULL;
+}
+
+vbi_status vbi_study_run_all(vbi_study *studies, int n, int threads, char *err, size_t errsz)
+{
+    if (threads <= 0) {
+        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = cpus < 1 ? 1 : (int)cpus;
+    }
+    if (threads > MAX_THREADS) threads = MAX_THREADS;
+    job_list j = {.studies = studies, .n_studies = n};
+    pthread_mutex_init(&j.lock, NULL);
+    pthread_t tid[MAX_THREADS];
+    int started = 0;
+    for (int i = 0; i < threads; i++) {
+        if (pthread_create(&tid[i], NULL, worker, &j) != 0) break;
+        started++;
+    }
+    if (started == 0) worker(&j); /* no threads to be had: run them here */
+    for (int i = 0; i < started; i++) pthread_join(tid[i], NULL);
+    pthread_mutex_destroy(&j.lock);
+    if (j.status) return vbi_fail(err, errsz, j.status, "%s", j.err);
+    return VBI_OK;
+}

@@ -1,0 +1,42 @@
+# Bad studies fail with exit 1, a message naming the file, key and value,
+# and leave no report behind. Run as
+#   cmake -DVBI=<vbi> -DSRC=<tests/report> -DOUT=<dir> -P errors.cmake
+file(REMOVE_RECURSE ${OUT})
+
+function(expect_failure input out)  # ARGN: strings the message must hold
+  execute_process(COMMAND ${VBI} report ${input} -o ${out}
+                  RESULT_VARIABLE rc ERROR_VARIABLE stderr OUTPUT_VARIABLE stdout)
+  if(NOT rc EQUAL 1)
+    message(FATAL_ERROR "${input}: exit ${rc}, want 1 (${stderr})")
+  endif()
+  foreach(s ${ARGN})
+    string(FIND "${stderr}" "${s}" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "${input}: the message does not name '${s}': ${stderr}")
+    endif()
+  endforeach()
+  if(EXISTS ${out}/report.html OR EXISTS ${out}/figures OR EXISTS ${out}/data OR EXISTS ${out}/.vbi-report.partial)
+    message(FATAL_ERROR "${input}: a report was left in ${out}")
+  endif()
+  if(EXISTS ${out})
+    message(FATAL_ERROR "${input}: ${out} was created and left behind")
+  endif()
+  message(STATUS "${input}: ${stderr}")
+endfunction()
+
+expect_failure(${SRC}/bad/unknown_key.ini ${OUT}/a "unknown_key.ini" "study.vary" "motion.speed")
+expect_failure(${SRC}/bad/empty_values.ini ${OUT}/b "empty_values.ini" "study.values" "empty")
+expect_failure(${SRC}/bad/bad_value.ini ${OUT}/c "bad_value.ini" "motion.a" "fast")
+expect_failure(${SRC}/bad/range_value.ini ${OUT}/d "range_value.ini" "motion.v0" "-5")
+expect_failure(${SRC}/bad/empty_item.ini ${OUT}/e "empty_item.ini" "value 2" "empty")
+expect_failure(${SRC}/bad/values_without_vary.ini ${OUT}/f "values_without_vary.ini" "study.vary")
+# one bad case in a folder: nothing of the good one is written either
+expect_failure(${SRC}/bad_folder ${OUT}/g "b_bad.ini" "motion.a" "x9")
+# an existing output folder keeps what it had and gets nothing new
+file(MAKE_DIRECTORY ${OUT}/h)
+file(WRITE ${OUT}/h/keep.txt "mine")
+execute_process(COMMAND ${VBI} report ${SRC}/bad/bad_value.ini -o ${OUT}/h RESULT_VARIABLE rc ERROR_QUIET OUTPUT_QUIET)
+file(GLOB left RELATIVE ${OUT}/h ${OUT}/h/* ${OUT}/h/.*)
+if(NOT rc EQUAL 1 OR NOT left STREQUAL "keep.txt")
+  message(FATAL_ERROR "existing folder: exit ${rc}, left ${left}")
+endif()
