@@ -21,6 +21,9 @@ vbi_test(test_history)
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:vbi_cli>)
 set_tests_properties(cli_bad_input PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+add_test(NAME readme_keys COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_keys.sh $<TARGET_FILE:vbi_cli>)
+set_tests_properties(readme_keys PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 # The command-line contract users' scripts rely on, checked by the shared tool.
 find_program(PYTHON3 python3 REQUIRED)
 set(VBI_CONTRACT_TOOL ${CMAKE_SOURCE_DIR}/../shared/tools/check-contract)
