@@ -114,8 +114,34 @@ static void daf_table(void)
     }
 }
 
+/* MODEL.md's static reference for two axles, against a brute-force scan of
+ * the influence line w(xi) = P xi (3L^2 - 4xi^2) / 48EI over load positions. */
+static void static_reference_two_axles(void)
+{
+    const char *sets[] = {"vehicle.axle_spacing=7.5", "vehicle.cg_to_rear=2.5", NULL};
+    vbi_case c;
+    vbi_model m;
+    test_case(&c, sets);
+    test_model(&m, &c);
+    double L = m.span, best = 0.0;
+    for (long k = 0; k <= 2000000; k++) {
+        double xf = (L + m.axle_spacing) * (double)k / 2000000.0, w = 0.0;
+        double x[2] = {xf - m.axle_spacing, xf};
+        for (int i = 0; i < 2; i++) {
+            if (x[i] <= 0.0 || x[i] >= L) continue;
+            double xi = x[i] <= 0.5 * L ? x[i] : L - x[i];
+            w += m.static_load[i] * xi * (3.0 * L * L - 4.0 * xi * xi) / (48.0 * m.EI);
+        }
+        best = fmax(best, w);
+    }
+    double ref = vbi_static_midspan_max(&m);
+    CHECK(ref >= best * (1.0 - 1e-15), "static reference %.15g below a scanned value %.15g", ref, best);
+    CHECK_CLOSE(ref, best, 1e-9, "static reference of two axles against a scan");
+}
+
 int main(void)
 {
+    static_reference_two_axles();
     closed_form_at_constant_speed(VBI_METHOD_ERK);
     closed_form_at_constant_speed(VBI_METHOD_BDF);
     daf_table();
