@@ -2,7 +2,7 @@
  *
  * Frames are RGBA8 in memory. PNG files are written as RGB8 with the
  * settings measured fastest for rendered frames (zlib level 1, the Up
- * filter, Z_RLE: about 3x faster than libpng's defaults) and, like every
+ * filter: about 3x faster than libpng's defaults, see png_io.c) and, like every
  * vbi output, under a ".partial" name renamed into place when complete. */
 #ifndef VBI_IMAGE_H
 #define VBI_IMAGE_H
