@@ -117,6 +117,18 @@ static void erk_and_bdf_agree(void)
           b.t_at_max);
 }
 
+static void erk_tables_agree(void)
+{
+    const char *dp[] = {"bridge.modes=30", "solver.erk_table=dormand_prince", NULL};
+    const char *zv[] = {"bridge.modes=30", "solver.erk_table=zonneveld", NULL};
+    vbi_model m;
+    vbi_run_result a = run_case(dp, NULL, 0.005, &m);
+    vbi_run_result b = run_case(zv, NULL, 0.005, &m);
+    printf("30 modes: Dormand-Prince peak %.10g m (%ld steps), Zonneveld %.10g m (%ld steps)\n",
+           a.w_mid_max, a.steps, b.w_mid_max, b.steps);
+    CHECK_CLOSE(b.w_mid_max, a.w_mid_max, 1e-5, "peak, Zonneveld vs Dormand-Prince");
+}
+
 static void peak_is_refined_between_samples(void)
 {
     /* the refined peak is at least every sampled value and beats a coarse grid */
@@ -146,6 +158,7 @@ int main(void)
     parked_vehicle_settles();
     braking_to_a_stop_on_the_span();
     erk_and_bdf_agree();
+    erk_tables_agree();
     peak_is_refined_between_samples();
     deterministic();
     return test_report("test_crossing");

@@ -65,8 +65,16 @@ typedef struct vbi_physics {
 
 typedef enum vbi_method { VBI_METHOD_ERK = 0, VBI_METHOD_BDF = 1 } vbi_method;
 
+/* The explicit Runge-Kutta table of solver.method = erk. */
+typedef enum vbi_erk_table {
+    VBI_ERK_AUTO = 0,           /* by the number of modes, as measured (README) */
+    VBI_ERK_DORMAND_PRINCE = 1, /* 5(4), 7 stages: fewest steps with few modes */
+    VBI_ERK_ZONNEVELD = 2       /* Zonneveld 4(3), 5 stages: with many modes */
+} vbi_erk_table;
+
 typedef struct vbi_solver_settings {
     vbi_method method;
+    vbi_erk_table erk_table;
     double rtol, atol;
     long max_steps; /* a run taking more internal steps fails */
 } vbi_solver_settings;

@@ -61,11 +61,15 @@ typedef struct vbi_run_result {
 } vbi_run_result;
 
 /* Integrates the crossing described by m from the zero state (MODEL.md's
- * initial state) to m->t_end. Returns VBI_ERR_SOLVER with the time and the
+ * initial state) to m->t_end with the method, table, tolerances and step
+ * limit of settings. Returns VBI_ERR_SOLVER with the time and the
  * integrator's reason when it fails. */
-vbi_status vbi_simulate(const vbi_model *m, vbi_method method, double rtol, double atol,
-                        long max_steps, const vbi_sampler *samplers, int n_samplers,
-                        vbi_run_result *result, char *err, size_t errsz);
+vbi_status vbi_simulate(const vbi_model *m, const vbi_solver_settings *settings,
+                        const vbi_sampler *samplers, int n_samplers, vbi_run_result *result,
+                        char *err, size_t errsz);
+
+/* The ARKODE table that settings->erk_table names for model m (resolving auto). */
+vbi_erk_table vbi_erk_table_for(const vbi_model *m, const vbi_solver_settings *settings);
 
 /* The solver settings of a case, for vbi_simulate. */
 vbi_status vbi_simulate_case(const vbi_case *c, const vbi_model *m,

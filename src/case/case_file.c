@@ -14,6 +14,7 @@
 #define OFF(member) offsetof(vbi_case, member)
 
 static const char *const method_names[] = {"erk", "bdf", NULL};
+static const char *const erk_table_names[] = {"auto", "dormand_prince", "zonneveld", NULL};
 static const char *const backend_names[] = {"auto", "osmesa", "egl", NULL};
 static const char *const antialias_names[] = {"analytic", "msaa", NULL};
 static const char *const axis_names[] = {"time", "front_position", NULL};
@@ -81,6 +82,8 @@ static const key_def key_table[] = {
 
     {"solver", "method", KEY_ENUM, OFF(solver.method), method_names, ANY, "",
      "erk (ARKODE Dormand-Prince 5(4)) or bdf (CVODE)"},
+    {"solver", "erk_table", KEY_ENUM, OFF(solver.erk_table), erk_table_names, ANY, "",
+     "auto (Dormand-Prince below 20 modes, else Zonneveld), dormand_prince or zonneveld"},
     {"solver", "rtol", KEY_DOUBLE, OFF(solver.rtol), NULL, RANGE_LO | RANGE_HI, 1e-14, 1e-2, "",
      "relative tolerance"},
     {"solver", "atol", KEY_DOUBLE, OFF(solver.atol), NULL, RANGE_LO_OPEN | RANGE_HI, 0, 1, "",

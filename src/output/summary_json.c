@@ -48,9 +48,12 @@ static cJSON *build_summary(const vbi_case *c, const vbi_model *m, const vbi_run
     cJSON_AddItemToObject(root, "events", cJSON_CreateDoubleArray(m->event_time, m->n_events));
 
     cJSON *solver = cJSON_CreateObject();
-    cJSON_AddStringToObject(solver, "method",
-                            c->solver.method == VBI_METHOD_ERK ? "erk (ARKODE Dormand-Prince 5(4))"
-                                                               : "bdf (CVODE)");
+    const char *method = "bdf (CVODE)";
+    if (c->solver.method == VBI_METHOD_ERK)
+        method = vbi_erk_table_for(m, &c->solver) == VBI_ERK_ZONNEVELD
+                     ? "erk (ARKODE Zonneveld 4(3))"
+                     : "erk (ARKODE Dormand-Prince 5(4))";
+    cJSON_AddStringToObject(solver, "method", method);
     cJSON_AddNumberToObject(solver, "rtol", c->solver.rtol);
     cJSON_AddNumberToObject(solver, "atol", c->solver.atol);
     cJSON_AddNumberToObject(solver, "steps", (double)r->steps);

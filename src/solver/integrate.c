@@ -65,9 +65,22 @@ static N_Vector absolute_tolerances(run_data *run, double atol)
     return run->unit;
 }
 
-static vbi_status start_integrator(run_data *run, double t0, double rtol, double atol, char *err,
-                                   size_t errsz)
+/* Measured on the paper vehicle (bench/bench_solver, README): Dormand-Prince
+ * is faster up to 15 modes; from 20 on, the highest beam mode
+ * limits the step and Zonneveld's 4(3) table, with its wider stability
+ * per right-hand side, is faster (3x at 50 and 200 modes) at the same peak. */
+#define ERK_MANY_MODES 20
+
+vbi_erk_table vbi_erk_table_for(const vbi_model *m, const vbi_solver_settings *settings)
 {
+    if (settings->erk_table != VBI_ERK_AUTO) return settings->erk_table;
+    return m->modes >= ERK_MANY_MODES ? VBI_ERK_ZONNEVELD : VBI_ERK_DORMAND_PRINCE;
+}
+
+static vbi_status start_integrator(run_data *run, double t0, const vbi_solver_settings *settings,
+                                   char *err, size_t errsz)
+{
+    const double rtol = settings->rtol, atol = settings->atol;
     int rc;
     if (run->method == VBI_METHOD_ERK) {
         if (!run->mem) {
@@ -75,8 +88,9 @@ static vbi_status start_integrator(run_data *run, double t0, double rtol, double
             if (!run->mem) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "ERKStepCreate failed");
             ERKStepSetErrHandlerFn(run->mem, keep_error, run);
             ERKStepSetUserData(run->mem, run);
-            /* measured on the paper case: fewest steps of ARKODE's tables */
-            ERKStepSetTableNum(run->mem, ARKODE_DORMAND_PRINCE_7_4_5);
+            ERKStepSetTableNum(run->mem, vbi_erk_table_for(run->m, settings) == VBI_ERK_ZONNEVELD
+                                             ? ARKODE_ZONNEVELD_5_3_4
+                                             : ARKODE_DORMAND_PRINCE_7_4_5);
             /* quartic Hermite dense output: the order of Dormand-Prince's own
              * continuous extension; the quintic costs four more RHS calls
              * at every sample */
@@ -167,10 +181,11 @@ static bool state_is_finite(const double *y, int n)
     return true;
 }
 
-static vbi_status integrate_segment(run_data *run, double rtol, double atol, long max_steps,
-                                    char *err, size_t errsz)
+static vbi_status integrate_segment(run_data *run, const vbi_solver_settings *settings, char *err,
+                                    size_t errsz)
 {
-    vbi_status st = start_integrator(run, run->seg.t0, rtol, atol, err, errsz);
+    const long max_steps = settings->max_steps;
+    vbi_status st = start_integrator(run, run->seg.t0, settings, err, errsz);
     if (st) return st;
     double t = run->seg.t0;
     while (t < run->seg.t1) {
@@ -273,13 +288,13 @@ static void release(run_data *run)
     if (run->ctx) SUNContext_Free(&run->ctx);
 }
 
-vbi_status vbi_simulate(const vbi_model *m, vbi_method method, double rtol, double atol,
-                        long max_steps, const vbi_sampler *samplers, int n_samplers,
-                        vbi_run_result *result, char *err, size_t errsz)
+vbi_status vbi_simulate(const vbi_model *m, const vbi_solver_settings *settings,
+                        const vbi_sampler *samplers, int n_samplers, vbi_run_result *result,
+                        char *err, size_t errsz)
 {
     double wall_start = seconds_now();
     run_data run;
-    vbi_status st = prepare(&run, m, method, samplers, n_samplers, result, err, errsz);
+    vbi_status st = prepare(&run, m, settings->method, samplers, n_samplers, result, err, errsz);
 
     /* the zero state at t = 0: first samples and the start of the tracking */
     if (st == VBI_OK) {
@@ -291,7 +306,7 @@ vbi_status vbi_simulate(const vbi_model *m, vbi_method method, double rtol, doub
         double t0 = k == 0 ? 0.0 : m->event_time[k - 1];
         double t1 = k < m->n_events ? m->event_time[k] : m->t_end;
         run.seg = vbi_model_segment(m, t0, t1);
-        st = integrate_segment(&run, rtol, atol, max_steps, err, errsz);
+        st = integrate_segment(&run, settings, err, errsz);
         result->segments++;
     }
     if (st == VBI_OK) {
@@ -314,6 +329,5 @@ vbi_status vbi_simulate(const vbi_model *m, vbi_method method, double rtol, doub
 vbi_status vbi_simulate_case(const vbi_case *c, const vbi_model *m, const vbi_sampler *samplers,
                              int n_samplers, vbi_run_result *result, char *err, size_t errsz)
 {
-    return vbi_simulate(m, c->solver.method, c->solver.rtol, c->solver.atol, c->solver.max_steps,
-                        samplers, n_samplers, result, err, errsz);
+    return vbi_simulate(m, &c->solver, samplers, n_samplers, result, err, errsz);
 }
