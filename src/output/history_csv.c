@@ -39,10 +39,16 @@ static int format_number(double v, char *out)
     if (v == 0.0) { *p++ = '0'; return 1; }
     if (!isfinite(v)) return sprintf(out, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
     if (v < 0.0) { *p++ = '-'; v = -v; }
-    /* decimal exponent from the binary one: off by at most one, fixed below */
+    /* decimal exponent from the binary one, floor((e2 - 1) log10 2) by the
+     * integer identity 78913 / 2^18 ~ log10 2 (exact for |e2| < 1700): off
+     * by at most one, fixed below */
     int e2;
-    frexp(v, &e2);
-    int e = (int)floor((e2 - 1) * 0.30102999566398120);
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    if ((bits >> 52 & 0x7ff) != 0) e2 = (int)(bits >> 52 & 0x7ff) - 1022; /* as frexp */
+    else frexp(v, &e2);                                                   /* subnormal */
+    int scaled_e2 = (e2 - 1) * 78913;
+    int e = scaled_e2 >= 0 ? scaled_e2 >> 18 : -((-scaled_e2 + (1 << 18) - 1) >> 18);
     uint64_t mant = scaled_mantissa(v, e);
     /* log10 can be off by one next to a power of ten */
     if (mant >= 10000000000ULL) mant = scaled_mantissa(v, ++e);
