@@ -2,7 +2,7 @@
 add_executable(bench_solver bench_solver.c)
 target_link_libraries(bench_solver PRIVATE vbi)
 
-foreach(dir render report regress)
+foreach(dir render report regress sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

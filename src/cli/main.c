@@ -15,6 +15,8 @@ static const command commands[] = {
     {"run", cmd_run, "simulate a crossing: history.csv and summary.json"},
     {"render", cmd_render, "draw the crossing off-screen: PNG frames (and an MP4 with --video)"},
     {"report", cmd_report, "figure report of case files and studies: one self-contained HTML file"},
+    {"sweep", cmd_sweep, "parameter sweep: one crossing per point of a grid, sweep.csv and the worst DAF"},
+    {"sweep-merge", cmd_sweep_merge, "merge the shard outputs of one sweep into one sweep.csv"},
     {"keys", cmd_keys, "list every case-file key with its unit and meaning"},
     {"imgdiff", cmd_imgdiff, "compare two images perceptually (exit 0 same, 1 different, 2 error)"},
     {"regress", cmd_regress, "compare a directory of images with baselines: HTML and JUnit report"},
@@ -24,7 +26,7 @@ static void usage(FILE *out)
 {
     fputs("usage: vbi COMMAND [ARGS]\n\ncommands:\n", out);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(out, "  %-8s %s\n", commands[i].name, commands[i].summary);
+        fprintf(out, "  %-11s %s\n", commands[i].name, commands[i].summary);
     fputs("\n'vbi COMMAND --help' describes one command.\n", out);
 }
 

@@ -1,0 +1,375 @@
+/* The sweep definition: [sweep] keys, ranges and lists, outputs, the run
+ * count and the run index -> value tuple arithmetic. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sweep/sweep_internal.h"
+
+static const char *const output_names[VBI_OUT_COUNT] = {
+    [VBI_OUT_W_MID_MAX] = "w_mid_max",     [VBI_OUT_T_AT_MAX] = "t_at_max",
+    [VBI_OUT_W_MID_MIN] = "w_mid_min",     [VBI_OUT_T_AT_MIN] = "t_at_min",
+    [VBI_OUT_DAF] = "daf",                 [VBI_OUT_W_STATIC_MAX] = "w_static_max",
+    [VBI_OUT_P_MIN_REAR] = "P_min_rear",   [VBI_OUT_P_MIN_FRONT] = "P_min_front",
+    [VBI_OUT_LIFT_OFF] = "lift_off",       [VBI_OUT_T_STOP] = "t_stop",
+    [VBI_OUT_T_END] = "t_end",             [VBI_OUT_STEPS] = "steps",
+};
+
+const char *vbi_sweep_output_name(vbi_sweep_output o)
+{
+    return (o >= 0 && o < VBI_OUT_COUNT) ? output_names[o] : "?";
+}
+
+/* ---- ranges and lists ------------------------------------------------- */
+
+/* Copies text[0..n) without surrounding spaces into out; false if it does not fit. */
+static bool trimmed(const char *text, size_t n, char *out, size_t outsz)
+{
+    while (n > 0 && isspace((unsigned char)*text)) { text++; n--; }
+    while (n > 0 && isspace((unsigned char)text[n - 1])) n--;
+    if (n >= outsz) return false;
+    memcpy(out, text, n);
+    out[n] = '\0';
+    return true;
+}
+
+static bool parse_number(const char *text, size_t n, double *v)
+{
+    char buf[64], *end;
+    if (!trimmed(text, n, buf, sizeof buf) || buf[0] == '\0') return false;
+    errno = 0;
+    *v = strtod(buf, &end);
+    return *end == '\0' && errno == 0 && isfinite(*v);
+}
+
+vbi_status vbi_sweep_parse_range(const char *text, double *start, double *stop, double *step,
+                                 long *count, char *err, size_t errsz)
+{
+    const char *c1 = strchr(text, ':');
+    const char *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    if (!c1 || !c2 || strchr(c2 + 1, ':'))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "range '%s': expected start:stop:step, e.g. 5:50:0.5", text);
+    if (!parse_number(text, (size_t)(c1 - text), start) ||
+        !parse_number(c1 + 1, (size_t)(c2 - c1 - 1), stop) ||
+        !parse_number(c2 + 1, strlen(c2 + 1), step))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "range '%s': start, stop and step must be finite numbers", text);
+    if (*step == 0.0)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "range '%s': step must not be 0", text);
+    if (*start == *stop) { *count = 1; return VBI_OK; }
+    double q = (*stop - *start) / *step;
+    if (q < 0.0)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "range '%s': step %g points away from stop (use a %s step)", text,
+                        *step, *step > 0 ? "negative" : "positive");
+    /* bound before converting, so a tiny step cannot overflow the count */
+    if (!(q < (double)VBI_SWEEP_MAX_RUNS))
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "range '%s' has more than %ld values (the limit of one sweep)", text,
+                        VBI_SWEEP_MAX_RUNS);
+    /* stop belongs to the range when it is on the grid up to rounding */
+    *count = (long)floor(q + 1e-9) + 1;
+    return VBI_OK;
+}
+
+static vbi_status parse_list(vbi_sweep_axis *ax, const char *text, char *err, size_t errsz)
+{
+    size_t used = 0;
+    ax->count = 0;
+    for (const char *p = text;;) {
+        const char *comma = strchr(p, ',');
+        size_t n = comma ? (size_t)(comma - p) : strlen(p);
+        char item[512];
+        if (!trimmed(p, n, item, sizeof item))
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "list value too long");
+        if (item[0] == '\0')
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "empty value in list '%s'", text);
+        size_t len = strlen(item) + 1;
+        if (ax->count == VBI_SWEEP_MAX_LIST || used + len > sizeof ax->list)
+            return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                            "list longer than %d values or %zu characters (use a range)",
+                            VBI_SWEEP_MAX_LIST, sizeof ax->list);
+        memcpy(ax->list + used, item, len);
+        ax->list_offset[ax->count++] = (int)used;
+        used += len;
+        if (!comma) break;
+        p = comma + 1;
+    }
+    return VBI_OK;
+}
+
+vbi_status vbi_sweep_axis_parse(vbi_sweep_axis *ax, const char *key, const char *text, int line,
+                                char *err, size_t errsz)
+{
+    memset(ax, 0, sizeof *ax);
+    if (strlen(key) >= sizeof ax->key)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "key '%s' too long", key);
+    snprintf(ax->key, sizeof ax->key, "%s", key);
+    ax->line = line;
+    if (strchr(text, ':')) {
+        ax->is_range = true;
+        return vbi_sweep_parse_range(text, &ax->start, &ax->stop, &ax->step, &ax->count, err,
+                                     errsz);
+    }
+    return parse_list(ax, text, err, errsz);
+}
+
+void vbi_sweep_axis_value(const vbi_sweep_axis *ax, long k, char *out, size_t outsz)
+{
+    if (!ax->is_range) {
+        snprintf(out, outsz, "%s", ax->list + ax->list_offset[k]);
+        return;
+    }
+    /* from k, never accumulated; 15 digits drop the rounding of k*step */
+    double v = ax->start + (double)k * ax->step;
+    snprintf(out, outsz, "%.15g", v == 0.0 ? 0.0 : v);
+}
+
+/* ---- the [sweep] section ---------------------------------------------- */
+
+static int add_output(vbi_sweep *s, vbi_sweep_output o, char *err, size_t errsz)
+{
+    for (int i = 0; i < s->n_outputs; i++)
+        if (s->outputs[i] == o) {
+            vbi_fail(err, errsz, VBI_ERR_INPUT, "output '%s' listed twice", output_names[o]);
+            return -1;
+        }
+    s->outputs[s->n_outputs++] = o;
+    return 0;
+}
+
+static int parse_outputs(vbi_sweep *s, const char *text, char *err, size_t errsz)
+{
+    s->n_outputs = 0;
+    for (const char *p = text;;) {
+        const char *comma = strchr(p, ',');
+        size_t n = comma ? (size_t)(comma - p) : strlen(p);
+        char name[64];
+        if (!trimmed(p, n, name, sizeof name)) name[0] = '\0';
+        int rc = 0;
+        if (strcmp(name, "P_min") == 0) {
+            rc = add_output(s, VBI_OUT_P_MIN_REAR, err, errsz);
+            if (rc == 0) rc = add_output(s, VBI_OUT_P_MIN_FRONT, err, errsz);
+        } else {
+            int found = -1;
+            for (int o = 0; o < VBI_OUT_COUNT; o++)
+                if (strcmp(name, output_names[o]) == 0) found = o;
+            if (found < 0) {
+                vbi_fail(err, errsz, VBI_ERR_INPUT,
+                         "unknown output '%s'; outputs are w_mid_max, t_at_max, w_mid_min, "
+                         "t_at_min, daf, w_static_max, P_min (P_min_rear, P_min_front), "
+                         "lift_off, t_stop, t_end, steps", name);
+                return -1;
+            }
+            rc = add_output(s, (vbi_sweep_output)found, err, errsz);
+        }
+        if (rc) return rc;
+        if (!comma) break;
+        p = comma + 1;
+    }
+    return 0;
+}
+
+/* vbi_case_section_fn for [sweep]. */
+static int sweep_section(void *user, const char *section, const char *key, const char *value,
+                         int line, char *err, size_t errsz)
+{
+    vbi_sweep *s = user;
+    if (strcmp(section, "sweep") != 0) return 0;
+    if (strcmp(key, "outputs") == 0) {
+        s->outputs_line = line;
+        return parse_outputs(s, value, err, errsz) ? -1 : 1;
+    }
+    char probe[VBI_ERRMSG_SIZE];
+    if (!strchr(key, '.') || vbi_case_get(&s->base, key, probe, sizeof probe) != VBI_OK) {
+        vbi_fail(err, errsz, VBI_ERR_INPUT,
+                 "unknown key '%s'; a swept key is section.key (see 'vbi keys') or 'outputs'",
+                 key);
+        return -1;
+    }
+    for (int i = 0; i < s->n_axes; i++)
+        if (strcmp(s->axes[i].key, key) == 0) {
+            vbi_fail(err, errsz, VBI_ERR_INPUT, "swept twice (first on line %d)",
+                     s->axes[i].line);
+            return -1;
+        }
+    if (s->n_axes == VBI_SWEEP_MAX_AXES) {
+        vbi_fail(err, errsz, VBI_ERR_INPUT, "more than %d swept keys", VBI_SWEEP_MAX_AXES);
+        return -1;
+    }
+    if (vbi_sweep_axis_parse(&s->axes[s->n_axes], key, value, line, err, errsz)) return -1;
+    s->n_axes++;
+    return 1;
+}
+
+/* ---- checks, the run count and the hash ------------------------------- */
+
+/* Whether a validation message blames the swept key itself: validate.c
+ * starts each message with "ORIGIN: section.key = value:", and a swept value
+ * is applied as a --set. A relation between keys that fails only for this
+ * base (v0 = 0 with the base's a = 0, say) blames another key or none, and
+ * may hold in the sweep's own combinations: those become rows of status
+ * "input" rather than a rejected sweep. */
+static bool blames_key(const char *msg, const char *key)
+{
+    char prefix[VBI_SWEEP_KEY_SIZE + 16];
+    snprintf(prefix, sizeof prefix, "--set: %s = ", key);
+    return strncmp(msg, prefix, strlen(prefix)) == 0;
+}
+
+/* Values of a range checked up front: all of a short one; of a long one
+ * (validation costs ~20 us a value) both ends and evenly spread points,
+ * which finds a bound or a non-integer step; a value that slips through
+ * still fails its own run (status "input"). */
+enum { CHECK_ALL = 10000, CHECK_ENDS = 1000 };
+
+static long next_checked(const vbi_sweep_axis *ax, long k)
+{
+    if (ax->count <= CHECK_ALL || k + 1 < CHECK_ENDS || k + 1 >= ax->count - CHECK_ENDS)
+        return k + 1;
+    long stride = ax->count / CHECK_ALL;
+    long next = (k / stride + 1) * stride;
+    return next < ax->count - CHECK_ENDS ? next : ax->count - CHECK_ENDS;
+}
+
+/* Every value of every axis must set (parse) on the base case, and must not
+ * break its key's own range there. */
+static vbi_status check_values(const vbi_sweep *s, const char *path, char *err, size_t errsz)
+{
+    vbi_case *scratch = malloc(sizeof *scratch);
+    if (!scratch) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    vbi_status st = VBI_OK;
+    for (int a = 0; a < s->n_axes && st == VBI_OK; a++) {
+        const vbi_sweep_axis *ax = &s->axes[a];
+        *scratch = s->base;
+        for (long k = 0; k < ax->count && st == VBI_OK; k = next_checked(ax, k)) {
+            char value[128], assign[256], msg[VBI_ERRMSG_SIZE];
+            vbi_sweep_axis_value(ax, k, value, sizeof value);
+            snprintf(assign, sizeof assign, "%s=%s", ax->key, value);
+            st = vbi_case_set(scratch, assign, msg, sizeof msg);
+            if (st == VBI_OK && vbi_case_validate(scratch, msg, sizeof msg) != VBI_OK &&
+                blames_key(msg, ax->key))
+                st = VBI_ERR_INPUT;
+            if (st != VBI_OK)
+                vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: [sweep] %s: value '%s' is invalid: %s",
+                         path, ax->line, ax->key, value, msg);
+        }
+    }
+    free(scratch);
+    return st;
+}
+
+static uint64_t fnv1a(uint64_t h, const char *text)
+{
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
+        h ^= *p;
+        h *= 1099511628211ULL;
+    }
+    return h;
+}
+
+/* Hash of what determines sweep.csv: every key of the base case, the axes
+ * and the outputs. Shards and resumed runs must agree on it. */
+static uint64_t sweep_hash(const vbi_sweep *s)
+{
+    uint64_t h = 14695981039346656037ULL;
+    const char *sec, *name, *unit, *help;
+    for (int i = 0; vbi_case_key_info(i, &sec, &name, &unit, &help); i++) {
+        char key[160], value[2048];
+        snprintf(key, sizeof key, "%s.%s", sec, name);
+        if (vbi_case_get(&s->base, key, value, sizeof value) != VBI_OK) continue;
+        h = fnv1a(fnv1a(fnv1a(fnv1a(h, key), "="), value), "\n");
+    }
+    for (int a = 0; a < s->n_axes; a++) {
+        const vbi_sweep_axis *ax = &s->axes[a];
+        char buf[256];
+        h = fnv1a(fnv1a(h, "axis "), ax->key);
+        snprintf(buf, sizeof buf, " %ld\n", ax->count);
+        h = fnv1a(h, buf);
+        /* the first, second and last values pin a range; a list is hashed whole */
+        long n = ax->is_range ? (ax->count < 3 ? ax->count : 3) : ax->count;
+        for (long k = 0; k < n; k++) {
+            long kk = (ax->is_range && k == 2) ? ax->count - 1 : k;
+            vbi_sweep_axis_value(ax, kk, buf, sizeof buf);
+            h = fnv1a(fnv1a(h, buf), ",");
+        }
+    }
+    for (int i = 0; i < s->n_outputs; i++) h = fnv1a(fnv1a(h, output_names[s->outputs[i]]), ",");
+    return h;
+}
+
+static vbi_status count_runs(vbi_sweep *s, const char *path, char *err, size_t errsz)
+{
+    long runs = 1;
+    for (int a = 0; a < s->n_axes; a++) {
+        /* checked before multiplying: no overflow, nothing allocated yet */
+        if (s->axes[a].count > VBI_SWEEP_MAX_RUNS / runs)
+            return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                            "%s:%d: [sweep] %s: the sweep would have more than %ld runs "
+                            "(%ld so far times %ld values); split it or coarsen a range",
+                            path, s->axes[a].line, s->axes[a].key, VBI_SWEEP_MAX_RUNS, runs,
+                            s->axes[a].count);
+        runs *= s->axes[a].count;
+    }
+    s->runs = runs;
+    return VBI_OK;
+}
+
+vbi_status vbi_sweep_load(vbi_sweep *s, const char *path, const char *const *sets, int n_sets,
+                          char *err, size_t errsz)
+{
+    memset(s, 0, sizeof *s);
+    vbi_case_defaults(&s->base);
+    vbi_status st = vbi_case_load_with(&s->base, path, sweep_section, s, err, errsz);
+    for (int i = 0; st == VBI_OK && i < n_sets; i++)
+        st = vbi_case_set(&s->base, sets[i], err, errsz);
+    if (st == VBI_OK) st = vbi_case_validate(&s->base, err, errsz);
+    if (st != VBI_OK) return st;
+    if (s->n_axes == 0)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "%s: no [sweep] section with a swept key (e.g. motion.v0 = 5:50:0.5)",
+                        path);
+    if (s->n_outputs == 0) {
+        static const vbi_sweep_output defaults[] = {VBI_OUT_W_MID_MAX, VBI_OUT_DAF,
+                                                    VBI_OUT_T_AT_MAX, VBI_OUT_P_MIN_REAR,
+                                                    VBI_OUT_P_MIN_FRONT, VBI_OUT_LIFT_OFF};
+        for (size_t i = 0; i < sizeof defaults / sizeof defaults[0]; i++)
+            s->outputs[s->n_outputs++] = defaults[i];
+    }
+    /* the summary's worst case and the DAF map need daf in every file */
+    bool has_daf = false;
+    for (int i = 0; i < s->n_outputs; i++) has_daf |= s->outputs[i] == VBI_OUT_DAF;
+    if (!has_daf) s->outputs[s->n_outputs++] = VBI_OUT_DAF;
+    st = count_runs(s, path, err, errsz);
+    if (st == VBI_OK) st = check_values(s, path, err, errsz);
+    if (st == VBI_OK) s->hash = sweep_hash(s);
+    return st;
+}
+
+void vbi_sweep_run_indices(const vbi_sweep *s, long run, long idx[VBI_SWEEP_MAX_AXES])
+{
+    /* the last axis varies fastest, as nested loops in the order written */
+    for (int a = s->n_axes - 1; a >= 0; a--) {
+        idx[a] = run % s->axes[a].count;
+        run /= s->axes[a].count;
+    }
+}
+
+vbi_status vbi_sweep_run_case(const vbi_sweep *s, long run, vbi_case *c, char *err, size_t errsz)
+{
+    long idx[VBI_SWEEP_MAX_AXES];
+    vbi_sweep_run_indices(s, run, idx);
+    *c = s->base;
+    for (int a = 0; a < s->n_axes; a++) {
+        char value[128], assign[256];
+        vbi_sweep_axis_value(&s->axes[a], idx[a], value, sizeof value);
+        snprintf(assign, sizeof assign, "%s=%s", s->axes[a].key, value);
+        vbi_status st = vbi_case_set(c, assign, err, errsz);
+        if (st != VBI_OK) return st;
+    }
+    return vbi_case_validate(c, err, errsz);
+}

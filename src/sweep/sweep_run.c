@@ -1,0 +1,440 @@
+/* vbi_sweep_execute: a pool of threads over the runs of one shard.
+ *
+ * Workers claim run numbers in order from a shared counter and compute them
+ * independently; a small reorder window puts the finished rows back in run
+ * order before they are appended to DIR/sweep.journal. The journal is thus
+ * always a prefix of the shard's rows, so a rerun resumes by counting its
+ * complete lines, and sweep.csv (the journal without its identity line) is
+ * the same bytes whatever the number of threads. Memory is the window, not
+ * the number of runs. */
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "sweep/sweep_internal.h"
+#include "vbi/io.h"
+#include "vbi/output.h"
+#include "vbi/solver.h"
+
+enum { WINDOW_PER_THREAD = 64 };
+
+typedef struct pool {
+    const vbi_sweep *s;
+    const vbi_sweep_options *o;
+    int shard_index, shard_count;
+    char hist_dir[1024];
+    FILE *journal;
+    const char *journal_path;
+
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    long next_claim, end_claim; /* local row numbers j: run = index + j * count */
+    long next_write;
+    long window;
+    char *slots;                /* window rows of SWEEP_ROW_SIZE */
+    bool *ready;
+
+    sweep_tracker tr;
+    long shard_runs, computed;
+    double t0;
+    bool failed;
+    vbi_status status;
+    char err[VBI_ERRMSG_SIZE];
+} pool;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void append_number(char *row, size_t *n, size_t sz, double v)
+{
+    if (isnan(v)) *n += (size_t)snprintf(row + *n, sz - *n, ",nan");
+    else *n += (size_t)snprintf(row + *n, sz - *n, ",%.15g", v);
+}
+
+static double output_value(vbi_sweep_output o, const vbi_run_result *r)
+{
+    switch (o) {
+    case VBI_OUT_W_MID_MAX: return r->w_mid_max;
+    case VBI_OUT_T_AT_MAX: return r->t_at_max;
+    case VBI_OUT_W_MID_MIN: return r->w_mid_min;
+    case VBI_OUT_T_AT_MIN: return r->t_at_min;
+    case VBI_OUT_DAF: return r->daf;
+    case VBI_OUT_W_STATIC_MAX: return r->w_static_max;
+    case VBI_OUT_P_MIN_REAR: return r->contact_force_min[VBI_REAR];
+    case VBI_OUT_P_MIN_FRONT: return r->contact_force_min[VBI_FRONT];
+    case VBI_OUT_LIFT_OFF: return r->lift_off ? 1.0 : 0.0;
+    case VBI_OUT_T_STOP: return r->t_stop;
+    case VBI_OUT_T_END: return r->t_end;
+    case VBI_OUT_STEPS: return (double)r->steps;
+    default: return NAN;
+    }
+}
+
+/* The row of one run: run, swept values, outputs (nan if it failed), status. */
+static void format_row(const vbi_sweep *s, long run, const vbi_run_result *r, vbi_status st,
+                       char *row, size_t sz)
+{
+    long idx[VBI_SWEEP_MAX_AXES];
+    vbi_sweep_run_indices(s, run, idx);
+    size_t n = (size_t)snprintf(row, sz, "%ld", run);
+    for (int a = 0; a < s->n_axes; a++) {
+        char value[128];
+        vbi_sweep_axis_value(&s->axes[a], idx[a], value, sizeof value);
+        n += (size_t)snprintf(row + n, sz - n, ",%s", value);
+    }
+    for (int i = 0; i < s->n_outputs; i++)
+        append_number(row, &n, sz, st == VBI_OK ? output_value(s->outputs[i], r) : NAN);
+    const char *status = st == VBI_OK ? "ok" : st == VBI_ERR_SOLVER ? "solver" : "input";
+    snprintf(row + n, sz - n, ",%s\n", status);
+}
+
+/* One crossing; returns its status, or VBI_ERR_IO (fatal) for a history file. */
+static vbi_status compute_run(pool *p, long run, char *row, char *err, size_t errsz)
+{
+    vbi_case c;
+    vbi_model m;
+    vbi_run_result r;
+    memset(&r, 0, sizeof r);
+    vbi_status st = vbi_sweep_run_case(p->s, run, &c, err, errsz);
+    if (st == VBI_OK) st = vbi_model_init(&m, &c, err, errsz);
+    if (st == VBI_OK && p->o->keep_histories) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/run-%ld.csv", p->hist_dir, run);
+        vbi_history_writer *w = NULL;
+        if (vbi_history_open(&w, path, &m, err, errsz) != VBI_OK) return VBI_ERR_IO;
+        vbi_sampler smp = {.t0 = 0.0, .step = c.output.step, .fn = vbi_history_row, .user = w};
+        st = vbi_simulate_case(&c, &m, &smp, 1, &r, err, errsz);
+        if (vbi_history_close(w, st == VBI_OK, err, errsz) != VBI_OK && st == VBI_OK)
+            return VBI_ERR_IO;
+        if (st == VBI_ERR_IO) return st;
+    } else if (st == VBI_OK) {
+        st = vbi_simulate_case(&c, &m, NULL, 0, &r, err, errsz);
+    }
+    format_row(p->s, run, &r, st, row, SWEEP_ROW_SIZE);
+    return VBI_OK;
+}
+
+static void fail_locked(pool *p, vbi_status st, const char *msg)
+{
+    if (!p->failed) {
+        p->failed = true;
+        p->status = st;
+        sweep_copy(p->err, sizeof p->err, msg);
+    }
+    pthread_cond_broadcast(&p->cv);
+}
+
+/* Appends every consecutive finished row to the journal; called locked. */
+static void flush_ready(pool *p)
+{
+    bool wrote = false;
+    while (!p->failed && p->ready[p->next_write % p->window]) {
+        long slot = p->next_write % p->window;
+        const char *row = p->slots + (size_t)slot * SWEEP_ROW_SIZE;
+        if (fputs(row, p->journal) == EOF) {
+            char msg[1200];
+            snprintf(msg, sizeof msg, "cannot append to '%s': %s", p->journal_path,
+                     strerror(errno));
+            fail_locked(p, VBI_ERR_IO, msg);
+            return;
+        }
+        sweep_tracker_add(&p->tr, p->shard_index + p->next_write * p->shard_count, row);
+        p->ready[slot] = false;
+        p->next_write++;
+        p->computed++;
+        wrote = true;
+    }
+    if (!wrote) return;
+    /* a crash loses at most the rows not yet flushed; resume recomputes them */
+    if (fflush(p->journal) != 0) fail_locked(p, VBI_ERR_IO, "cannot flush the sweep journal");
+    if (p->o->progress)
+        p->o->progress(p->o->progress_user, p->tr.rows, p->shard_runs, p->computed,
+                       now() - p->t0);
+    pthread_cond_broadcast(&p->cv);
+}
+
+static void *worker(void *arg)
+{
+    pool *p = arg;
+    char row[SWEEP_ROW_SIZE], err[VBI_ERRMSG_SIZE];
+    pthread_mutex_lock(&p->mu);
+    while (!p->failed && p->next_claim < p->end_claim) {
+        long j = p->next_claim++;
+        pthread_mutex_unlock(&p->mu);
+        vbi_status st = compute_run(p, p->shard_index + j * p->shard_count, row, err, sizeof err);
+        pthread_mutex_lock(&p->mu);
+        if (st != VBI_OK) { fail_locked(p, st, err); break; }
+        /* the row at next_write is being computed by a thread that never
+         * waits here, so this wait always ends */
+        while (!p->failed && j >= p->next_write + p->window) pthread_cond_wait(&p->cv, &p->mu);
+        if (p->failed) break;
+        memcpy(p->slots + (size_t)(j % p->window) * SWEEP_ROW_SIZE, row, strlen(row) + 1);
+        p->ready[j % p->window] = true;
+        flush_ready(p);
+    }
+    pthread_mutex_unlock(&p->mu);
+    return NULL;
+}
+
+static int thread_count(const vbi_sweep_options *o, long todo)
+{
+    long n = o->threads > 0 ? o->threads : sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1) n = 1;
+    if (n > 256) n = 256;
+    if (n > todo) n = todo > 0 ? todo : 1;
+    return (int)n;
+}
+
+static vbi_status run_pool(pool *p, int threads, char *err, size_t errsz)
+{
+    p->window = (long)threads * WINDOW_PER_THREAD;
+    p->slots = malloc((size_t)p->window * SWEEP_ROW_SIZE);
+    p->ready = calloc((size_t)p->window, sizeof *p->ready);
+    pthread_t *tid = calloc((size_t)threads, sizeof *tid);
+    if (!p->slots || !p->ready || !tid) {
+        free(p->slots); free(p->ready); free(tid);
+        return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %d threads", threads);
+    }
+    pthread_mutex_init(&p->mu, NULL);
+    pthread_cond_init(&p->cv, NULL);
+    int started = 0;
+    for (; started < threads; started++)
+        if (pthread_create(&tid[started], NULL, worker, p) != 0) break;
+    if (started == 0) worker(p); /* no thread could start: work here */
+    for (int i = 0; i < started; i++) pthread_join(tid[i], NULL);
+    pthread_cond_destroy(&p->cv);
+    pthread_mutex_destroy(&p->mu);
+    free(p->slots); free(p->ready); free(tid);
+    if (p->failed) return vbi_fail(err, errsz, p->status, "%s", p->err);
+    return VBI_OK;
+}
+
+/* ---- the journal: create or resume ------------------------------------ */
+
+static bool file_exists(const char *path)
+{
+    struct stat sb;
+    return stat(path, &sb) == 0;
+}
+
+/* Reads an existing journal: checks its identity and header, counts the
+ * complete rows (in run order) and cuts a torn last line. */
+static vbi_status resume_journal(pool *p, const char *meta, const char *header, char *err,
+                                 size_t errsz)
+{
+    FILE *f = fopen(p->journal_path, "rb");
+    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", p->journal_path);
+    char *line = NULL;
+    size_t cap = 0;
+    long n, good_end = 0, rows = 0;
+    vbi_status st = VBI_OK;
+    n = sweep_read_line(f, &line, &cap);
+    if (n <= 0 || strcmp(line, meta) != 0)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT,
+                      "'%s' belongs to a different sweep (or another shard split): it says "
+                      "\"%.*s\", this sweep is \"%.*s\"; use another -o DIR or delete it",
+                      p->journal_path, n > 0 ? (int)strcspn(line, "\n") : 0, n > 0 ? line : "",
+                      (int)strcspn(meta, "\n"), meta);
+    if (st == VBI_OK && ((n = sweep_read_line(f, &line, &cap)) <= 0 || strcmp(line, header) != 0))
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s': its columns differ from this sweep's",
+                      p->journal_path);
+    if (st == VBI_OK) good_end = ftell(f);
+    int fields = sweep_field_count(header);
+    while (st == VBI_OK && (n = sweep_read_line(f, &line, &cap)) > 0) {
+        if (line[n - 1] != '\n') break; /* torn by a crash: recomputed */
+        long expect = p->shard_index + rows * p->shard_count;
+        char *end;
+        long run = strtol(line, &end, 10);
+        if (end == line || *end != ',' || run != expect || sweep_field_count(line) != fields) {
+            st = vbi_fail(err, errsz, VBI_ERR_INPUT,
+                          "'%s' line %ld: expected the row of run %ld; the journal is damaged "
+                          "(delete it to start again)", p->journal_path, rows + 3, expect);
+            break;
+        }
+        sweep_tracker_add(&p->tr, run, line);
+        rows++;
+        good_end = ftell(f);
+    }
+    if (st == VBI_OK && n < 0)
+        st = vbi_fail(err, errsz, VBI_ERR_IO, "error reading '%s'", p->journal_path);
+    free(line);
+    fclose(f);
+    if (st == VBI_OK && truncate(p->journal_path, good_end) != 0)
+        st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot cut the torn line of '%s': %s",
+                      p->journal_path, strerror(errno));
+    if (st == VBI_OK && rows > p->shard_runs)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s' has more rows than the sweep",
+                      p->journal_path);
+    p->next_claim = p->next_write = rows;
+    return st;
+}
+
+static vbi_status open_journal(pool *p, const char *meta, const char *header, long *resumed,
+                               char *err, size_t errsz)
+{
+    vbi_status st = VBI_OK;
+    *resumed = 0;
+    if (file_exists(p->journal_path)) {
+        st = resume_journal(p, meta, header, err, errsz);
+        *resumed = p->tr.rows;
+        if (st == VBI_OK) p->journal = fopen(p->journal_path, "ab");
+    } else {
+        p->journal = fopen(p->journal_path, "wb");
+        if (p->journal && (fputs(meta, p->journal) == EOF || fputs(header, p->journal) == EOF ||
+                           fflush(p->journal) != 0))
+            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s'", p->journal_path);
+    }
+    if (st == VBI_OK && !p->journal)
+        st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s': %s", p->journal_path,
+                      strerror(errno));
+    return st;
+}
+
+/* A finished shard in dir: summary.json of the same sweep, complete. */
+static vbi_status check_finished(const vbi_sweep *s, const char *summary_path, int index,
+                                 int count, bool *done, char *err, size_t errsz)
+{
+    *done = false;
+    if (!file_exists(summary_path)) return VBI_OK;
+    sweep_summary sm;
+    vbi_status st = sweep_summary_read(summary_path, &sm, err, errsz);
+    if (st != VBI_OK) return st;
+    if (sm.hash != s->hash || sm.runs != s->runs || sm.shard_index != index ||
+        sm.shard_count != count)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "'%s' is the summary of a different sweep or shard; use another -o "
+                        "DIR or delete it", summary_path);
+    *done = sm.complete;
+    return VBI_OK;
+}
+
+/* Why run failed: recomputed (it is deterministic), so a resumed sweep
+ * reports the same message as an uninterrupted one. */
+static void failure_message(const vbi_sweep *s, long run, char *msg, size_t msgsz)
+{
+    vbi_case c;
+    vbi_model m;
+    vbi_run_result r;
+    int n = snprintf(msg, msgsz, "run %ld: ", run);
+    char *err = msg + n;
+    size_t errsz = msgsz - (size_t)n;
+    if (vbi_sweep_run_case(s, run, &c, err, errsz) == VBI_OK &&
+        vbi_model_init(&m, &c, err, errsz) == VBI_OK &&
+        vbi_simulate_case(&c, &m, NULL, 0, &r, err, errsz) == VBI_OK)
+        snprintf(err, errsz, "failed, but succeeds when rerun");
+}
+
+/* ---- the whole shard -------------------------------------------------- */
+
+typedef struct paths {
+    char journal[1024], csv[1024], summary[1024], hist[1024];
+} paths;
+
+static vbi_status make_paths(paths *ps, const char *dir, bool hist, char *err, size_t errsz)
+{
+    vbi_status st = vbi_make_dirs(dir, err, errsz);
+    if (st == VBI_OK) st = vbi_join_path(ps->journal, sizeof ps->journal, dir, "sweep.journal", err, errsz);
+    if (st == VBI_OK) st = vbi_join_path(ps->csv, sizeof ps->csv, dir, "sweep.csv", err, errsz);
+    if (st == VBI_OK) st = vbi_join_path(ps->summary, sizeof ps->summary, dir, "summary.json", err, errsz);
+    if (st == VBI_OK) st = vbi_join_path(ps->hist, sizeof ps->hist, dir, "histories", err, errsz);
+    if (st == VBI_OK && hist) st = vbi_make_dirs(ps->hist, err, errsz);
+    return st;
+}
+
+/* Reads a finished shard's sweep.csv for the stats of a no-op rerun. */
+static vbi_status stats_of_csv(const char *csv, const char *header, sweep_tracker *tr, char *err,
+                               size_t errsz)
+{
+    FILE *f = fopen(csv, "rb");
+    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", csv);
+    char *line = NULL;
+    size_t cap = 0;
+    long n = sweep_read_line(f, &line, &cap);
+    vbi_status st = VBI_OK;
+    if (n <= 0 || strcmp(line, header) != 0)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s': its columns differ from this sweep's", csv);
+    while (st == VBI_OK && (n = sweep_read_line(f, &line, &cap)) > 0)
+        sweep_tracker_add(tr, strtol(line, NULL, 10), line);
+    free(line);
+    fclose(f);
+    return st;
+}
+
+vbi_status vbi_sweep_execute(const vbi_sweep *s, const char *out_dir, const vbi_sweep_options *o,
+                             vbi_sweep_stats *stats, char *err, size_t errsz)
+{
+    int index = o->shard_count > 0 ? o->shard_index : 0;
+    int count = o->shard_count > 0 ? o->shard_count : 1;
+    if (index < 0 || index >= count)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "shard %d/%d: expected 0 <= i < n", index, count);
+    memset(stats, 0, sizeof *stats);
+    stats->first_failed = -1;
+    stats->runs = s->runs;
+    stats->shard_runs = sweep_shard_runs(s->runs, index, count);
+    stats->worst_daf = NAN;
+    stats->worst_run = -1;
+
+    pool *p = calloc(1, sizeof *p);
+    if (!p) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    paths ps;
+    char header[SWEEP_HEADER_SIZE], meta[256];
+    sweep_header(s, header, sizeof header);
+    sweep_meta_line(s->hash, s->runs, index, count, meta, sizeof meta);
+    *p = (pool){.s = s, .o = o, .shard_index = index, .shard_count = count,
+                .shard_runs = stats->shard_runs, .t0 = now()};
+    sweep_tracker_init(&p->tr, header);
+    bool finished = false;
+    vbi_status st = make_paths(&ps, out_dir, o->keep_histories, err, errsz);
+    snprintf(p->hist_dir, sizeof p->hist_dir, "%s", ps.hist);
+    p->journal_path = ps.journal;
+    /* a journal means unfinished work; without one, a summary may say it is all done */
+    if (st == VBI_OK && !file_exists(ps.journal))
+        st = check_finished(s, ps.summary, index, count, &finished, err, errsz);
+    if (st == VBI_OK && finished) {
+        st = stats_of_csv(ps.csv, header, &p->tr, err, errsz);
+        stats->resumed = p->tr.rows;
+        stats->complete = st == VBI_OK;
+        if (st == VBI_OK && p->tr.first_failed >= 0)
+            failure_message(s, p->tr.first_failed, stats->failure, sizeof stats->failure);
+    } else if (st == VBI_OK) {
+        st = open_journal(p, meta, header, &stats->resumed, err, errsz);
+        p->end_claim = p->shard_runs;
+        if (o->max_runs > 0 && p->next_claim + o->max_runs < p->end_claim)
+            p->end_claim = p->next_claim + o->max_runs;
+        int threads = thread_count(o, p->end_claim - p->next_claim);
+        if (st == VBI_OK && p->next_claim < p->end_claim) st = run_pool(p, threads, err, errsz);
+        if (p->journal && fclose(p->journal) != 0 && st == VBI_OK)
+            st = vbi_fail(err, errsz, VBI_ERR_IO, "error writing '%s'", ps.journal);
+        stats->computed = p->computed;
+        bool all = st == VBI_OK && p->tr.rows == p->shard_runs;
+        sweep_summary sm = {.hash = s->hash, .case_path = s->base.source, .title = s->base.title,
+                            .runs = s->runs, .shard_runs = p->shard_runs, .shard_index = index,
+                            .shard_count = count, .threads = threads, .ranks = 1,
+                            .computed = p->computed, .wall_time = now() - p->t0,
+                            .complete = true};
+        /* sweep.csv, then the summary that vouches for it, then the journal goes */
+        if (all && p->tr.first_failed >= 0) {
+            failure_message(s, p->tr.first_failed, stats->failure, sizeof stats->failure);
+            sm.failure = stats->failure;
+        }
+        if (all) st = sweep_publish(ps.journal, ps.csv, err, errsz);
+        if (all && st == VBI_OK) st = sweep_summary_write(ps.summary, &sm, &p->tr, header, err, errsz);
+        if (all && st == VBI_OK && remove(ps.journal) != 0)
+            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot remove '%s'", ps.journal);
+        stats->complete = all && st == VBI_OK;
+    }
+    sweep_stats_from(stats, &p->tr);
+    stats->wall_time = now() - p->t0;
+    stats->rate = stats->wall_time > 0 ? (double)stats->computed / stats->wall_time : 0.0;
+    free(p);
+    return st;
+}

@@ -1,0 +1,24 @@
+# Sweep tests: the definition and grid reader in C, the command line in Python.
+add_executable(sweep_test_def test_sweep_def.c ${CMAKE_CURRENT_SOURCE_DIR}/../test_util.c)
+target_include_directories(sweep_test_def PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sweep_test_def PRIVATE vbi)
+add_test(NAME sweep_definition COMMAND sweep_test_def)
+
+find_program(PYTHON3 python3 REQUIRED)
+set(VBI_SWEEP_MODES vs_run threads shards resume bad_input)
+set(VBI_SWEEP_MPIEXEC "")
+if(VBI_MPI)
+  list(APPEND VBI_SWEEP_MODES mpi)
+  set(VBI_SWEEP_MPIEXEC ${MPIEXEC_EXECUTABLE})
+endif()
+foreach(mode ${VBI_SWEEP_MODES})
+  add_test(NAME sweep_cli_${mode}
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.py ${mode} $<TARGET_FILE:vbi_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} ${VBI_SWEEP_MPIEXEC})
+  set_tests_properties(sweep_cli_${mode} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+if(VBI_MPI)
+  # mpirun refuses root without these (CI containers run as root)
+  set_tests_properties(sweep_cli_mpi PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ASAN_OPTIONS=detect_leaks=0")
+endif()
