@@ -1,5 +1,6 @@
 /* vbi: vehicle-bridge interaction at uniformly variable speed.
  * The command line: parse the subcommand, hand over, return its exit status. */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -32,6 +33,9 @@ static void usage(FILE *out)
 
 int main(int argc, char **argv)
 {
+    /* a pipe that closes early (ffmpeg for --video failing) should give an
+     * error message from the write, not kill the process silently */
+    signal(SIGPIPE, SIG_IGN);
     if (argc < 2) { usage(stderr); return 1; }
     if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) { usage(stdout); return 0; }
     if (strcmp(argv[1], "--version") == 0) { puts("vbi " VBI_VERSION); return 0; }
