@@ -41,10 +41,19 @@ int cli_parse_case_args(int argc, char **argv, cli_case_args *a, const char *usa
     return 0;
 }
 
+/* A [sweep] section describes many runs for `vbi sweep`; the other commands
+ * run the file's base case and leave it to the sweep command to check. */
+static int skip_sweep_section(void *user, const char *section, const char *key, const char *value,
+                              int line, char *err, size_t errsz)
+{
+    (void)user; (void)key; (void)value; (void)line; (void)err; (void)errsz;
+    return strcmp(section, "sweep") == 0 ? 1 : 0;
+}
+
 vbi_status cli_load_case(const cli_case_args *a, vbi_case *c, char *err, size_t errsz)
 {
     vbi_case_defaults(c);
-    vbi_status st = vbi_case_load(c, a->case_path, err, errsz);
+    vbi_status st = vbi_case_load_with(c, a->case_path, skip_sweep_section, NULL, err, errsz);
     for (int i = 0; st == VBI_OK && i < a->n_sets; i++) st = vbi_case_set(c, a->sets[i], err, errsz);
     if (st == VBI_OK) st = vbi_case_validate(c, err, errsz);
     return st;
