@@ -33,19 +33,47 @@ static void set_constant(realtype c, N_Vector z)
     for (sunindextype i = 0; i < n; i++) zd[i] = c;
 }
 
+/* z = sum_k c_k X_k in one pass with the k sum unrolled, for the counts the
+ * Runge-Kutta stages use: one store per element and loops the compiler
+ * vectorises. z may be one of the X (each element is read before written). */
+#define LINCOMB_TERM(k) + c[k] * x##k[i]
+#define LINCOMB_CASE(count, ...)                                                                   \
+    case count: {                                                                                  \
+        for (sunindextype i = 0; i < n; i++) zd[i] = c[0] * x0[i] __VA_ARGS__;                      \
+        return 0;                                                                                  \
+    }
+
 static int linear_combination(int nvec, realtype *c, N_Vector *X, N_Vector z)
 {
     const sunindextype n = NV_LENGTH_S(z);
     realtype *zd = NV_DATA_S(z);
     if (nvec < 1) return -1;
-    /* z may be X[0] (z += sum c_i X_i): start from it, never overwrite first */
     const realtype *x0 = NV_DATA_S(X[0]);
-    const realtype c0 = c[0];
-    for (sunindextype i = 0; i < n; i++) zd[i] = c0 * x0[i];
+    const realtype *x1 = nvec > 1 ? NV_DATA_S(X[1]) : NULL, *x2 = nvec > 2 ? NV_DATA_S(X[2]) : NULL;
+    const realtype *x3 = nvec > 3 ? NV_DATA_S(X[3]) : NULL, *x4 = nvec > 4 ? NV_DATA_S(X[4]) : NULL;
+    const realtype *x5 = nvec > 5 ? NV_DATA_S(X[5]) : NULL, *x6 = nvec > 6 ? NV_DATA_S(X[6]) : NULL;
+    const realtype *x7 = nvec > 7 ? NV_DATA_S(X[7]) : NULL;
+    switch (nvec) {
+        LINCOMB_CASE(1, )
+        LINCOMB_CASE(2, LINCOMB_TERM(1))
+        LINCOMB_CASE(3, LINCOMB_TERM(1) LINCOMB_TERM(2))
+        LINCOMB_CASE(4, LINCOMB_TERM(1) LINCOMB_TERM(2) LINCOMB_TERM(3))
+        LINCOMB_CASE(5, LINCOMB_TERM(1) LINCOMB_TERM(2) LINCOMB_TERM(3) LINCOMB_TERM(4))
+        LINCOMB_CASE(6, LINCOMB_TERM(1) LINCOMB_TERM(2) LINCOMB_TERM(3) LINCOMB_TERM(4)
+                            LINCOMB_TERM(5))
+        LINCOMB_CASE(7, LINCOMB_TERM(1) LINCOMB_TERM(2) LINCOMB_TERM(3) LINCOMB_TERM(4)
+                            LINCOMB_TERM(5) LINCOMB_TERM(6))
+        LINCOMB_CASE(8, LINCOMB_TERM(1) LINCOMB_TERM(2) LINCOMB_TERM(3) LINCOMB_TERM(4)
+                            LINCOMB_TERM(5) LINCOMB_TERM(6) LINCOMB_TERM(7))
+    default:
+        break;
+    }
+    /* more terms than our tables use: accumulate, as SUNDIALS does (z may be
+     * X[0] but no other X) */
+    for (sunindextype i = 0; i < n; i++) zd[i] = c[0] * x0[i];
     for (int k = 1; k < nvec; k++) {
         const realtype *xk = NV_DATA_S(X[k]);
-        const realtype ck = c[k];
-        for (sunindextype i = 0; i < n; i++) zd[i] += ck * xk[i];
+        for (sunindextype i = 0; i < n; i++) zd[i] += c[k] * xk[i];
     }
     return 0;
 }
