@@ -38,6 +38,7 @@ typedef struct vbi_model {
     double tyre_stiffness[VBI_AXLES], tyre_damping[VBI_AXLES];
     double suspension_stiffness[VBI_AXLES], suspension_damping[VBI_AXLES];
     double static_load[VBI_AXLES]; /* W_i, N */
+    double spacing_sin, spacing_cos; /* sin and cos of pi lambda / L (mode shapes at the rear) */
 
     /* motion */
     double v0, a, front_start;

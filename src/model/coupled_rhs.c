@@ -39,13 +39,14 @@ static void mode_shapes(const vbi_model *m, double x, double *phi, double *slope
     }
 }
 
-/* The deck under one axle in one pass of the mode recurrence: deflection Y,
- * its rate, its slope Y', and the mode shapes at x (kept for the loads). */
-static void deck_under_axle(const vbi_model *m, double x, const double *q, const double *q_rate,
-                            double *phi, double *Y, double *Y_rate, double *Y_slope)
+/* The deck under one axle in one pass of the mode recurrence, from the first
+ * mode's sin and cos at the axle: deflection Y, its rate, its slope Y', and
+ * the mode shapes (kept for the loads). */
+static void deck_under_axle(const vbi_model *m, double s1, double c1, const double *q,
+                            const double *q_rate, double *phi, double *Y, double *Y_rate,
+                            double *Y_slope)
 {
-    const double k = M_PI / m->span;
-    const double s1 = sin(k * x), c1 = cos(k * x), two_c1 = 2.0 * c1;
+    const double k = M_PI / m->span, two_c1 = 2.0 * c1;
     double s_prev = 0.0, c_prev = 1.0, s = s1, c = c1;
     double y = 0.0, y_rate = 0.0, slope = 0.0;
     for (int n = 0; n < m->modes; n++) {
@@ -75,6 +76,17 @@ static void axle_states_with_shapes(const vbi_model *m, const vbi_segment *seg, 
     double x_front, v, a;
     segment_motion(m, seg, t, &x_front, &v, &a);
 
+    /* first-mode sin and cos at both axles from one sincos: the rear's angle
+     * is the front's less k lambda */
+    const double k = M_PI / m->span;
+    double sin1[VBI_AXLES] = {0.0, 0.0}, cos1[VBI_AXLES] = {1.0, 1.0};
+    if (seg->on_bridge[VBI_REAR] || seg->on_bridge[VBI_FRONT]) {
+        double sf = sin(k * x_front), cf = cos(k * x_front);
+        sin1[VBI_FRONT] = sf;
+        cos1[VBI_FRONT] = cf;
+        sin1[VBI_REAR] = sf * m->spacing_cos - cf * m->spacing_sin;
+        cos1[VBI_REAR] = cf * m->spacing_cos + sf * m->spacing_sin;
+    }
     for (int i = 0; i < VBI_AXLES; i++) {
         vbi_axle_state *s = &ax[i];
         s->x = i == VBI_FRONT ? x_front : x_front - m->axle_spacing;
@@ -82,7 +94,7 @@ static void axle_states_with_shapes(const vbi_model *m, const vbi_segment *seg, 
         s->road = s->road_rate = s->deck_slope = 0.0;
         if (s->on_bridge) {
             double Y, Y_rate, Y_slope;
-            deck_under_axle(m, s->x, q, q_rate, phi[i], &Y, &Y_rate, &Y_slope);
+            deck_under_axle(m, sin1[i], cos1[i], q, q_rate, phi[i], &Y, &Y_rate, &Y_slope);
             s->road = Y;
             s->road_rate = Y_rate + (m->convective_term ? v * Y_slope : 0.0);
             s->deck_slope = Y_slope;

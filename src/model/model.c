@@ -30,6 +30,8 @@ static void derive_vehicle(vbi_model *m, const vbi_vehicle *v, double g)
     m->pitch_inertia = v->pitch_inertia;
     m->axle_spacing = v->axle_spacing;
     m->cg_height = v->cg_height;
+    m->spacing_sin = sin(M_PI * v->axle_spacing / m->span);
+    m->spacing_cos = cos(M_PI * v->axle_spacing / m->span);
     double d_r = isnan(v->cg_to_rear) ? 0.5 * v->axle_spacing : v->cg_to_rear;
     m->cg_distance[VBI_REAR] = d_r;
     m->cg_distance[VBI_FRONT] = v->axle_spacing - d_r;
