@@ -1,8 +1,8 @@
 /* vbi/image.h: pixels in memory and PNG files, no GL.
  *
  * Frames are RGBA8 in memory. PNG files are written as RGB8 with the
- * settings measured fastest for rendered frames (zlib level 1, the Up
- * filter: about 3x faster than libpng's defaults, see png_io.c) and, like every
+ * settings measured fastest for rendered frames (zlib level 1, no filter:
+ * about 3x faster than libpng's defaults, see png_io.c) and, like every
  * vbi output, under a ".partial" name renamed into place when complete. */
 #ifndef VBI_IMAGE_H
 #define VBI_IMAGE_H

@@ -41,13 +41,14 @@ static vbi_status write_rows(FILE *f, png_bytep *rows, int width, int height, pn
         return VBI_ERR_IO;
     }
     png_init_io(png, f);
-    /* Measured on a 1280x720 paper frame (best of 15): level 1 with the Up
-     * filter and zlib's default strategy 12.1 ms and 130 KB, with Z_RLE
-     * 13.2 ms and 188 KB, no compression at all still 6.0 ms; libpng's
-     * defaults are about three times slower. */
+    /* Measured on 1280x720 paper frames and a 1600x1000 figure (best of 15):
+     * level 1, no filter, zlib's default strategy 9.6 ms / 111 KB a frame;
+     * with the Up filter 12.2 ms / 130 KB; Up with Z_RLE 13.4 ms / 188 KB;
+     * libpng's defaults about three times slower. Flat colours repeat whole
+     * pixels, which deflate's matches catch better unfiltered. */
     png_set_compression_level(png, 1);
     png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
     png_write_info(png, info);
