@@ -1,6 +1,9 @@
 /* bench_report [CASES [OUT [REPEATS]]]: wall time of the whole figure report
  * (defaults: cases/li2016 into out/bench-report, 3 repeats), with the time
- * of each stage. Run from the source directory. Target: <= 10 s on 2 cores. */
+ * of each stage. Run from the source directory. Target: <= 10 s on 2 cores.
+ * CASES may be a sweep folder: `vbi sweep cases/sweep_paper.ini -o out/sweep_paper`
+ * then `bench_report out/sweep_paper` times reading its sweep.csv and drawing
+ * its DAF map and curves (the "figures" stage). */
 #include <stdio.h>
 #include <stdlib.h>
 

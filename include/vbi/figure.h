@@ -8,7 +8,7 @@
  * its own, so it needs no case, run or report:
  *
  *     vbi_figure_renderer *fr;
- *     vbi_figure_curve c = {"a = 9 m/s²", t, w_mm, n};
+ *     vbi_figure_curve c = {"a = 9 m/s²", t, w_mm, n, false};
  *     vbi_figure f = {.title = "Mid-span deflection", .x_label = "time t (s)",
  *                     .y_label = "w (mm)", .x_lo = NAN, .x_hi = NAN,
  *                     .width = 1600, .height = 1000, .scale = 1,
@@ -16,6 +16,9 @@
  *     vbi_figure_renderer_create(VBI_BACKEND_AUTO, &fr, err, n);
  *     vbi_figure_write_png(fr, &f, "fig.png", NULL, err, n);
  *     vbi_figure_renderer_free(fr);
+ *
+ * A figure may instead hold a heat map (vbi_figure_map): z over a grid of
+ * x and y values, coloured by viridis, with a colour bar and a marked cell.
  *
  * A renderer owns a GL context: use it on one thread at a time. The same
  * figure drawn twice gives the same pixels. */
@@ -32,7 +35,22 @@ typedef struct vbi_figure_curve {
     const char *label; /* UTF-8, in the legend */
     const double *x, *y;
     int n;
+    bool markers; /* also a dot at each point (few points: a sweep's values) */
 } vbi_figure_curve;
+
+/* A heat map: cell (ix, iy) is centred on (x[ix], y[iy]) and reaches half
+ * way to its neighbours (half a neighbour's distance past the ends); its
+ * colour is viridis over the finite range of z, shown by a colour bar
+ * labelled z_label. NaN cells are light grey. */
+typedef struct vbi_figure_map {
+    int nx, ny;             /* >= 1 each */
+    const double *x, *y;    /* ascending */
+    const double *z;        /* z[iy * nx + ix]; NAN: no value */
+    const char *z_label;    /* UTF-8, beside the colour bar */
+    bool mark;              /* a ring and cross at (mark_x, mark_y), with mark_label */
+    double mark_x, mark_y;
+    const char *mark_label; /* UTF-8, in a box beside the ring; NULL: none */
+} vbi_figure_map;
 
 typedef struct vbi_figure {
     const char *title;            /* UTF-8, over the plot; NULL or "" for none */
@@ -42,7 +60,8 @@ typedef struct vbi_figure {
     int width, height;            /* px at scale 1 (200..8000, 150..8000) */
     int scale;                    /* 1 for screen, 2 for print: twice the pixels, same look */
     const vbi_figure_curve *curves;
-    int n_curves;                 /* 1..VBI_FIGURE_MAX_CURVES */
+    int n_curves;                 /* 1..VBI_FIGURE_MAX_CURVES; 0 with a map */
+    const vbi_figure_map *map;    /* not NULL: a heat map instead of curves */
 } vbi_figure;
 
 /* Where the data area landed, so a caller can place overlays (a cursor) in
@@ -51,7 +70,13 @@ typedef struct vbi_figure_layout {
     int width, height;                     /* of the image, px */
     double area_x, area_y, area_w, area_h; /* px, y down */
     double x_lo, x_hi, y_lo, y_hi;
+    double bar_x, bar_y, bar_w, bar_h;     /* a map's colour bar, px (0 without a map) */
+    double z_lo, z_hi;                     /* its range: bottom and top of the bar */
 } vbi_figure_layout;
+
+/* The viridis colour at t in [0, 1] (clamped), linear between 9 control
+ * points of matplotlib's map: dark violet at 0, teal at 0.5, yellow at 1. */
+void vbi_figure_viridis(double t, unsigned char rgb[3]);
 
 typedef struct vbi_figure_renderer vbi_figure_renderer;
 

@@ -109,6 +109,7 @@ typedef struct vbi_report_options {
 
 typedef struct vbi_report_stats {
     int studies, runs, figures;
+    int sweeps;           /* sweep folders and sweep cases drawn */
     long frames_rendered, frames_embedded;
     size_t html_bytes;
     double seconds_simulate, seconds_figures, seconds_animation, seconds_total; /* not in the HTML */
@@ -119,8 +120,11 @@ typedef struct vbi_report_stats {
 /* Defaults: all CPUs, 25 MB. */
 vbi_report_options vbi_report_defaults(void);
 
-/* Writes the report of the case file or folder of case files (*.ini, in
- * name order) at input into out_dir. */
+/* Writes the report of input into out_dir. input is a case file; a case
+ * file with a [sweep] section (the report runs the sweep); a sweep's output
+ * folder (holding sweep.csv); or a folder of case files (*.ini) and sweep
+ * folders, taken in name order. A sweep is drawn as a DAF map over its two
+ * swept keys and as DAF against speed. */
 vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_report_options *o,
                             vbi_report_stats *stats, char *err, size_t errsz);
 

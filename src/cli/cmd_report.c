@@ -8,12 +8,15 @@
 
 static const char usage[] =
     "usage: vbi report PATH -o DIR [--threads N] [--max-mb MB] [--quiet]\n"
-    "  PATH is a case file or a folder of them (*.ini, in name order). A case with a\n"
+    "  PATH is a case file, a sweep folder (vbi sweep's output, with sweep.csv) or a\n"
+    "  folder of case files and sweep folders (in name order). A case with a\n"
     "  [study] section (vary = section.key, values = v1, v2, ..., title, x_axis =\n"
     "  time | front_position) runs once per value and gives one figure with one\n"
     "  curve per value; a case without one gives a figure of its own crossing.\n"
     "  report.animate = true embeds an animation of the case's crossing (a study's\n"
-    "  first value).\n"
+    "  first value). A case with a [sweep] section is swept by the report itself.\n"
+    "  A sweep gives a DAF map over its two swept keys (worst case marked) and DAF\n"
+    "  against speed, with its ten worst runs; its CSV is copied to DIR/data/.\n"
     "  Writes DIR/report.html (self-contained: opens offline), DIR/figures/*.png\n"
     "  (figure.width x figure.height px, times figure.scale) and DIR/data/*.csv;\n"
     "  nothing is left in DIR if any case fails.\n"
@@ -81,8 +84,8 @@ int cmd_report(int argc, char **argv)
         return cli_exit_code(st);
     }
     if (!a.quiet) {
-        printf("%d studies, %d runs, %d figures (%s); %ld of %ld animation frames embedded\n", s.studies, s.runs,
-               s.figures, s.backend, s.frames_embedded, s.frames_rendered);
+        printf("%d studies, %d sweeps, %d runs, %d figures (%s); %ld of %ld animation frames embedded\n", s.studies,
+               s.sweeps, s.runs, s.figures, s.backend, s.frames_embedded, s.frames_rendered);
         printf("  claims: C1 %s, C2 %s, C3 %s, C4 %s\n", vbi_verdict_name(s.verdicts[0]),
                vbi_verdict_name(s.verdicts[1]), vbi_verdict_name(s.verdicts[2]), vbi_verdict_name(s.verdicts[3]));
         printf("  simulate %.2f s, figures %.2f s, animation %.2f s, total %.2f s\n", s.seconds_simulate,

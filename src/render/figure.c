@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "render/canvas.h"
+#include "render/figure_map.h"
 #include "render/gl_context.h"
 #include "render/plot.h"
 #include "render/text.h"
@@ -73,6 +74,10 @@ vbi_status vbi_figure_check(const vbi_figure *f, char *err, size_t errsz)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure.height must be in [150, 8000] px (got %d)", f->height);
     if (f->scale != 1 && f->scale != 2)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "figure.scale must be 1 or 2 (got %d)", f->scale);
+    if (f->map) {
+        if (f->n_curves != 0) return vbi_fail(err, errsz, VBI_ERR_INPUT, "a figure with a map takes no curves");
+        return figure_map_check(f->map, err, errsz);
+    }
     if (f->n_curves < 1 || f->n_curves > VBI_FIGURE_MAX_CURVES)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "a figure takes 1 to %d curves (got %d)",
                         VBI_FIGURE_MAX_CURVES, f->n_curves);
@@ -118,15 +123,26 @@ static void y_range(const vbi_figure *f, double xlo, double xhi, double *lo, dou
     if (f->y_from_zero) { *lo = fmin(*lo, 0); *hi = fmax(*hi, 0); }
 }
 
-/* How many curve points fall inside a box (px): the legend goes where this is least. */
+/* How many points along the curves fall inside a box (px): the legend goes
+ * where this is least. Long segments are sampled along their length, so a
+ * curve of few points still keeps the legend off its lines. */
 static long points_under(const plot *p, const vbi_figure *f, float x, float y, float w, float h)
 {
     long n = 0;
-    for (int i = 0; i < f->n_curves; i++)
-        for (int j = 0; j < f->curves[i].n; j++) {
-            float px = plot_px(p, f->curves[i].x[j]), py = plot_py(p, f->curves[i].y[j]);
-            n += px >= x && px <= x + w && py >= y && py <= y + h;
+    for (int i = 0; i < f->n_curves; i++) {
+        const vbi_figure_curve *c = &f->curves[i];
+        for (int j = 0; j < c->n; j++) {
+            if (!isfinite(c->y[j])) continue;
+            float x1 = plot_px(p, c->x[j]), y1 = plot_py(p, c->y[j]);
+            bool seg = j + 1 < c->n && isfinite(c->y[j + 1]);
+            float x2 = seg ? plot_px(p, c->x[j + 1]) : x1, y2 = seg ? plot_py(p, c->y[j + 1]) : y1;
+            int steps = seg ? 1 + (int)(fabsf(x2 - x1) + fabsf(y2 - y1)) / 8 : 1;
+            for (int s = 0; s < steps; s++) {
+                float t = (float)s / (float)steps, px = x1 + t * (x2 - x1), py = y1 + t * (y2 - y1);
+                n += px >= x && px <= x + w && py >= y && py <= y + h;
+            }
         }
+    }
     return n;
 }
 
@@ -148,7 +164,8 @@ static void draw_legend(plot *p, const vbi_figure *f, const plot_legend_entry *e
 }
 
 /* The whole figure onto the canvas, in a W x H image whose text scale is k. */
-static void compose(vbi_figure_renderer *r, const vbi_figure *f, int W, int H, double k, plot *p)
+static void compose(vbi_figure_renderer *r, const vbi_figure *f, int W, int H, double k, plot *p,
+                    vbi_figure_layout *bar)
 {
     canvas *cv = &r->cv;
     const text_atlas *ta = &r->ta;
@@ -159,7 +176,9 @@ static void compose(vbi_figure_renderer *r, const vbi_figure *f, int W, int H, d
                   f->title, INK, 0.5f);
         top += 1.6f * (float)ta->styles[TEXT_TITLE].px;
     }
-    plot_begin(p, cv, ta, (plot_rect){margin, top, (float)W - 2 * margin, (float)H - top - margin * 0.5f});
+    plot_rect area = {margin, top, (float)W - 2 * margin, (float)H - top - margin * 0.5f};
+    if (f->map) { figure_map_compose(p, cv, ta, f, area, kf, bar); return; }
+    plot_begin(p, cv, ta, area);
     p->line_scale = kf;
     double xlo, xhi, ylo, yhi;
     x_range(f, &xlo, &xhi);
@@ -176,6 +195,9 @@ static void compose(vbi_figure_renderer *r, const vbi_figure *f, int W, int H, d
         for (int d = 0; d < N_DASH[i]; d++) dash[i][d] = DASHES[i][d] * width;
         const vbi_figure_curve *c = &f->curves[i];
         plot_curve_dashed(p, c->x, c->y, c->n, PALETTE[i], width, N_DASH[i] ? dash[i] : NULL, N_DASH[i]);
+        for (int j = 0; c->markers && j < c->n; j++)
+            if (isfinite(c->y[j]) && c->x[j] >= p->x.lo && c->x[j] <= p->x.hi)
+                plot_dot(p, c->x[j], c->y[j], 2.2f * width, PALETTE[i]);
         entries[i] = (plot_legend_entry){c->label ? c->label : "", PALETTE[i], width,
                                          N_DASH[i] ? dash[i] : NULL, N_DASH[i]};
     }
@@ -197,11 +219,12 @@ static vbi_status ensure_text(vbi_figure_renderer *r, double k, char *err, size_
     return VBI_OK;
 }
 
-static void fill_layout(const plot *p, int W, int H, vbi_figure_layout *layout)
+static void fill_layout(const plot *p, int W, int H, const vbi_figure_layout *bar, vbi_figure_layout *layout)
 {
     if (!layout) return;
     *layout = (vbi_figure_layout){W, H, p->area.x, p->area.y, p->area.w, p->area.h,
-                                  p->x.lo, p->x.hi, p->y.lo, p->y.hi};
+                                  p->x.lo, p->x.hi, p->y.lo, p->y.hi,
+                                  bar->bar_x, bar->bar_y, bar->bar_w, bar->bar_h, bar->z_lo, bar->z_hi};
 }
 
 /* Renders into a fresh framebuffer and reads it back top-down. */
@@ -232,11 +255,12 @@ static vbi_status render_pixels(vbi_figure_renderer *r, const vbi_figure *f, int
         r->cv.width = W;
         r->cv.height = H;
         plot p;
-        compose(r, f, W, H, k, &p);
+        vbi_figure_layout bar = {0};
+        compose(r, f, W, H, k, &p, &bar);
         canvas_flush(&r->cv);
         gl->BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
         r->backend->read_pixels(r->ctx, gl, W, H, up);
-        fill_layout(&p, W, H, layout);
+        fill_layout(&p, W, H, &bar, layout);
         GLenum e = gl->GetError();
         if (r->cv.out_of_memory) st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory while drawing a figure");
         else if (e != GL_NO_ERROR) st = vbi_fail(err, errsz, VBI_ERR_RENDER, "OpenGL error 0x%x drawing a figure", (unsigned)e);

@@ -83,6 +83,13 @@ void plot_set_y(plot *p, double lo, double hi, const char *label)
     p->y = (plot_axis){lo2, hi2, t, label};
 }
 
+void plot_set_y_exact(plot *p, double lo, double hi, const char *label)
+{
+    if (!(hi > lo)) hi = lo + 1;
+    int max_ticks = (int)(p->area.h / (2.6f * (float)p->ta->styles[TEXT_SMALL].px)) + 1;
+    p->y = (plot_axis){lo, hi, plot_nice_ticks(lo, hi, max_ticks), label};
+}
+
 float plot_px(const plot *p, double x)
 {
     return p->area.x + (float)((x - p->x.lo) / (p->x.hi - p->x.lo)) * p->area.w;
@@ -133,6 +140,22 @@ void plot_axes(plot *p)
     tick_labels(p);
     text_draw(ta, p->cv, TEXT_SMALL, a.x + 0.5f * a.w, a.y + a.h + 2.6f * em, p->x.label, INK, 0.5f);
     text_draw_up(ta, p->cv, TEXT_SMALL, p->outer.x + 1.0f * em, a.y + 0.5f * a.h, p->y.label, INK);
+}
+
+void plot_frame(plot *p)
+{
+    plot_rect a = p->area;
+    float tick = 0.35f * (float)p->ta->styles[TEXT_SMALL].px;
+    for (int i = 0; i < p->x.ticks.count; i++) {
+        float x = plot_px(p, p->x.ticks.first + i * p->x.ticks.step);
+        canvas_line(p->cv, x, a.y + a.h, x, a.y + a.h - tick, p->line_scale, INK);
+    }
+    for (int i = 0; i < p->y.ticks.count; i++) {
+        float y = plot_py(p, p->y.ticks.first + i * p->y.ticks.step);
+        canvas_line(p->cv, a.x, y, a.x + tick, y, p->line_scale, INK);
+    }
+    float box[8] = {a.x, a.y, a.x + a.w, a.y, a.x + a.w, a.y + a.h, a.x, a.y + a.h};
+    canvas_stroke(p->cv, box, 4, 1.2f * p->line_scale, INK, true);
 }
 
 /* The points of a curve inside the x range, in px; returns how many. */

@@ -66,6 +66,12 @@ void plot_set_x(plot *p, double lo, double hi, const char *label);
 /* The y range, widened outwards to whole ticks, and label. */
 void plot_set_y(plot *p, double lo, double hi, const char *label);
 
+/* The y range used as given (a heat map's cell edges), and label. */
+void plot_set_y_exact(plot *p, double lo, double hi, const char *label);
+
+/* The box and the tick marks alone, over what was drawn into the area. */
+void plot_frame(plot *p);
+
 /* Data to pixel coordinates. */
 float plot_px(const plot *p, double x);
 float plot_py(const plot *p, double y);

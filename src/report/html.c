@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "report/report_internal.h"
+#include "sweep/sweep_internal.h"
 #include "vbi/io.h"
 
 /* The HTML apart from the frames stays well under this (tables and text). */
@@ -151,8 +152,12 @@ static void head(FILE *f, const report_doc *d)
     if (d->command) { fputs(", made by <code>", f); esc(f, d->command); fputs("</code>", f); }
     fputs(". Model: MODEL.md (planar half vehicle, modal beam; the paper is Li, Chen, Mao, Qian, "
           "Nonlinear Engineering 2016, DOI 10.1515/nleng-2016-0007). Deflections are downward positive.</p>\n"
-          "<nav><a href=\"#parameters\">Parameters</a><a href=\"#frequencies\">Natural frequencies</a>"
-          "<a href=\"#studies\">Studies</a><a href=\"#claims\">Claims</a>", f);
+          "<nav>", f);
+    if (d->n_studies > 0)
+        fputs("<a href=\"#parameters\">Parameters</a><a href=\"#frequencies\">Natural frequencies</a>"
+              "<a href=\"#studies\">Studies</a>", f);
+    if (d->n_sweeps > 0) fputs("<a href=\"#sweeps\">Sweeps</a>", f);
+    fputs("<a href=\"#claims\">Claims</a>", f);
     bool any_anim = false;
     for (int i = 0; i < d->n_studies; i++) any_anim |= d->animations[i].n_frames > 0;
     if (any_anim) fputs("<a href=\"#animation\">Animation</a>", f);
@@ -305,6 +310,7 @@ static void study_caption(FILE *f, const report_doc *d, int i)
 
 static vbi_status studies(FILE *f, const report_doc *d, char *err, size_t errsz)
 {
+    if (d->n_studies == 0) return VBI_OK;
     fputs("<h2 id=\"studies\">Studies</h2>\n", f);
     for (int i = 0; i < d->n_studies; i++) {
         const vbi_study *s = &d->studies[i];
@@ -324,6 +330,125 @@ static vbi_status studies(FILE *f, const report_doc *d, char *err, size_t errsz)
         study_caption(f, d, i);
         fputs("</figure>\n", f);
         summary_table(f, s);
+        fputs("</section>\n", f);
+    }
+    return VBI_OK;
+}
+
+/* ---- sweeps ----------------------------------------------------------- */
+
+static vbi_status sweep_figure(FILE *f, const report_doc *d, const report_sweep *s, const char *file,
+                               const vbi_figure_layout *l, const char *kind, const char *alt, char *err, size_t errsz)
+{
+    char path[VBI_PATH_SIZE + 128];
+    unsigned char *png = NULL;
+    size_t n = 0;
+    vbi_status st = vbi_join_path(path, sizeof path, d->build_dir, file, err, errsz);
+    if (!st) st = read_bytes(path, &png, &n, err, errsz);
+    if (st) return st;
+    int scale = s->scale > 0 ? s->scale : 1;
+    /* where the data landed in the PNG's pixels, for readers that overlay or check it */
+    fprintf(f, "<figure data-figure=\"%s-%s\" data-area=\"%.2f %.2f %.2f %.2f\" data-range=\"%.9g %.9g %.9g %.9g\"",
+            s->id, kind, l->area_x, l->area_y, l->area_w, l->area_h, l->x_lo, l->x_hi, l->y_lo, l->y_hi);
+    if (l->bar_w > 0)
+        fprintf(f, " data-bar=\"%.2f %.2f %.2f %.2f\" data-z=\"%.9g %.9g\"", l->bar_x, l->bar_y, l->bar_w, l->bar_h,
+                l->z_lo, l->z_hi);
+    fputs("><img src=\"data:image/png;base64,", f);
+    b64(f, png, n);
+    free(png);
+    fprintf(f, "\" width=\"%d\" height=\"%d\" alt=\"", l->width / scale, l->height / scale);
+    esc(f, alt);
+    fputs("\">", f);
+    return VBI_OK;
+}
+
+/* Keys, ranges, runs and failures: what the sweep was. */
+static void sweep_definition(FILE *f, const report_sweep *s)
+{
+    fputs("<table><tr><th>swept key</th><th>from</th><th>to</th><th>values</th><th>unit</th></tr>\n", f);
+    for (int k = 0; k < s->n_keys; k++) {
+        fputs("<tr><td><code>", f);
+        esc(f, s->keys[k]);
+        fputs("</code></td><td class=\"n\">", f);
+        num(f, "%.6g", s->key_lo[k]);
+        fputs("</td><td class=\"n\">", f);
+        num(f, "%.6g", s->key_hi[k]);
+        fprintf(f, "</td><td class=\"n\">%ld</td><td>", s->key_count[k]);
+        esc(f, report_key_unit(s->keys[k]));
+        fputs("</td></tr>\n", f);
+    }
+    fprintf(f, "</table>\n<p data-sweep-runs=\"%ld\" data-sweep-failed=\"%ld\">%ld runs, %ld failed "
+               "(grey cells in the map). Worst case: <b class=\"worst\">", s->rows, s->failed, s->rows, s->failed);
+    esc(f, s->worst_label);
+    fprintf(f, "</b> (run %ld).", s->grid.worst_run);
+    if (s->grid.folded_keys > 0)
+        fprintf(f, " The sweep has %d more swept key%s: the figures show, for each (%s, %s), the largest DAF "
+                   "over %s.", s->grid.folded_keys, s->grid.folded_keys > 1 ? "s" : "", report_key_name(s->grid.key_x),
+                report_key_name(s->grid.key_y), s->grid.folded_keys > 1 ? "them" : "it");
+    fputs("</p>\n", f);
+}
+
+/* The rows of the largest DAFs, every column of the CSV. */
+static void sweep_worst_table(FILE *f, const report_sweep *s)
+{
+    char field[256];
+    fprintf(f, "<p>The %d runs of largest DAF:</p>\n<table class=\"worst-runs\"><tr>", s->n_worst);
+    for (int i = 0; sweep_field(s->header, i, field, sizeof field); i++) { fputs("<th>", f); esc(f, field); fputs("</th>", f); }
+    fputs("</tr>\n", f);
+    for (int r = 0; r < s->n_worst; r++) {
+        fputs("<tr>", f);
+        for (int i = 0; sweep_field(s->worst[r], i, field, sizeof field); i++) {
+            char *end;
+            double v = strtod(field, &end);
+            bool number = end != field && *end == '\0';
+            /* numbers right-aligned, to 6 digits, with a true minus; the rest as text */
+            fputs(number ? "<td class=\"n\">" : "<td>", f);
+            if (number) num(f, "%.6g", v);
+            else esc(f, field);
+            fputs("</td>", f);
+        }
+        fputs("</tr>\n", f);
+    }
+    fputs("</table>\n", f);
+}
+
+static vbi_status sweeps(FILE *f, const report_doc *d, char *err, size_t errsz)
+{
+    if (d->n_sweeps == 0) return VBI_OK;
+    fputs("<h2 id=\"sweeps\">Sweeps</h2>\n", f);
+    for (int i = 0; i < d->n_sweeps; i++) {
+        const report_sweep *s = &d->sweeps[i];
+        fprintf(f, "<section id=\"sweep-%s\">\n<h3>", s->id);
+        esc(f, s->title);
+        fputs("</h3>\n<p class=\"muted\">Source <code>", f);
+        esc(f, s->source);
+        fputs("</code>; every run in <a href=\"", f);
+        esc(f, s->data_file);
+        fputs("\">", f);
+        esc(f, s->data_file);
+        fputs("</a>.</p>\n", f);
+        sweep_definition(f, s);
+        vbi_status st = VBI_OK;
+        if (s->grid.ny > 1) {
+            st = sweep_figure(f, d, s, s->map_file, &s->map_layout, "daf-map", "DAF map", err, errsz);
+            if (st) return st;
+            fputs("<figcaption>DAF (peak mid-span deflection over the static peak) over ", f);
+            esc(f, s->grid.key_x);
+            fputs(" and ", f);
+            esc(f, s->grid.key_y);
+            fputs(", one cell per run, in viridis; the ring marks the worst case.</figcaption></figure>\n", f);
+        }
+        st = sweep_figure(f, d, s, s->curve_file, &s->curve_layout, "daf-speed", "DAF against speed", err, errsz);
+        if (st) return st;
+        fputs("<figcaption>DAF against ", f);
+        esc(f, s->grid.key_x);
+        if (s->grid.key_y[0]) {
+            fputs(", one curve per value of ", f);
+            esc(f, s->grid.key_y);
+            if (s->curve_note[0]) { fputs(" (", f); esc(f, s->curve_note); fputs(")", f); }
+        }
+        fputs(".</figcaption></figure>\n", f);
+        sweep_worst_table(f, s);
         fputs("</section>\n", f);
     }
     return VBI_OK;
@@ -457,7 +582,6 @@ static vbi_status animations(FILE *f, const report_doc *d, size_t fixed, long *e
 
 static void method(FILE *f, const report_doc *d)
 {
-    (void)d;
     fputs("<h2 id=\"method\">Method</h2>\n<ul>\n"
           "<li>Each run integrates MODEL.md's equations from the vehicle's static equilibrium at the left "
           "support (front axle at x = 0) with the beam at rest, by ARKODE (explicit Runge&ndash;Kutta) or CVODE "
@@ -472,8 +596,13 @@ static void method(FILE *f, const report_doc *d)
           "negative (reported, not hidden).</li>\n"
           "<li>Figures are drawn by vbi's own off-screen OpenGL renderer: colours of Okabe &amp; Ito's "
           "colour-blind-safe palette and a distinct dash pattern per curve. Their samples, at "
-          "<code>output.step</code>, are in <code>data/</code>.</li>\n"
-          "<li>Nothing in this file refers outside it: images, style and script are inline.</li>\n</ul>\n", f);
+          "<code>output.step</code>, are in <code>data/</code>.</li>\n", f);
+    if (d->n_sweeps > 0)
+        fputs("<li>A sweep's DAF map gives each run a cell centred on its values, coloured by viridis "
+              "(perceptually uniform, colour-blind safe, legible in grey) over the range of the sweep's DAFs; "
+              "grey cells are runs that failed. The ring marks the largest DAF. The curves of DAF against speed "
+              "are rows of the map; a failed run is left out of its curve.</li>\n", f);
+    fputs("<li>Nothing in this file refers outside it: images, style and script are inline.</li>\n</ul>\n", f);
 }
 
 /* The size of everything but the animation frames, for the budget. */
@@ -492,6 +621,8 @@ static size_t fixed_size(const report_doc *d)
         size_t copies = d->animations[i].n_frames > 0 ? 2 : 1;
         if (len > 0) n += copies * b64_size((size_t)len);
     }
+    /* a sweep's figures: at most two PNGs of a few hundred kB */
+    n += (size_t)d->n_sweeps * 2 * 1024 * 1024;
     return n;
 }
 
@@ -504,9 +635,12 @@ vbi_status report_html_write(const report_doc *d, const char *path, size_t *byte
     if (st) return st;
     FILE *f = af.f;
     head(f, d);
-    parameters(f, d);
-    frequencies(f, d);
+    if (d->n_studies > 0) {
+        parameters(f, d);
+        frequencies(f, d);
+    }
     st = studies(f, d, err, errsz);
+    if (!st) st = sweeps(f, d, err, errsz);
     if (!st) claims(f, d);
     if (!st) st = animations(f, d, fixed_size(d), frames_embedded, err, errsz);
     if (!st) {

@@ -37,50 +37,81 @@ static int by_name(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
+typedef struct report_inputs {
+    char **cases, **sweeps;
+    int n_cases, n_sweeps;
+} report_inputs;
+
 static bool is_case_file(const char *name)
 {
     size_t n = strlen(name);
     return name[0] != '.' && n > 4 && strcmp(name + n - 4, ".ini") == 0;
 }
 
-/* The case files of input: itself, or the *.ini files in it by name. */
-static vbi_status list_inputs(const char *input, char ***paths, int *n, char *err, size_t errsz)
+/* Adds a copy of path to a list of MAX_CASE_FILES. */
+static vbi_status add_input(char **list, int *n, const char *path, const char *input, char *err, size_t errsz)
 {
-    *paths = NULL;
-    *n = 0;
-    struct stat sb;
-    if (stat(input, &sb) != 0) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s", input, strerror(errno));
-    char **list = calloc(MAX_CASE_FILES, sizeof *list);
-    if (!list) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-    *paths = list;
-    if (!S_ISDIR(sb.st_mode)) {
-        list[0] = strdup(input);
-        *n = list[0] ? 1 : 0;
-        return list[0] ? VBI_OK : vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-    }
+    if (*n == MAX_CASE_FILES)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: more than %d case files or sweeps", input, MAX_CASE_FILES);
+    list[*n] = strdup(path);
+    if (!list[*n]) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    ++*n;
+    return VBI_OK;
+}
+
+/* The inputs of a folder: its *.ini files (sweep cases among them go to
+ * sweeps) and its subfolders that hold a sweep's output. */
+static vbi_status list_folder(const char *input, report_inputs *in, char *err, size_t errsz)
+{
     DIR *dir = opendir(input);
     if (!dir) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s", input, strerror(errno));
     struct dirent *e;
     vbi_status st = VBI_OK;
+    char path[VBI_PATH_SIZE * 2];
     while (!st && (e = readdir(dir))) {
-        if (!is_case_file(e->d_name)) continue;
-        if (*n == MAX_CASE_FILES) { st = vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: more than %d case files", input, MAX_CASE_FILES); break; }
-        size_t len = strlen(input) + strlen(e->d_name) + 2;
-        list[*n] = malloc(len);
-        if (!list[*n]) { st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); break; }
-        snprintf(list[*n], len, "%s%s%s", input, input[strlen(input) - 1] == '/' ? "" : "/", e->d_name);
-        ++*n;
+        if (e->d_name[0] == '.') continue;
+        snprintf(path, sizeof path, "%s%s%s", input, input[strlen(input) - 1] == '/' ? "" : "/", e->d_name);
+        if (is_case_file(e->d_name)) {
+            if (report_is_sweep_case(path)) st = add_input(in->sweeps, &in->n_sweeps, path, input, err, errsz);
+            else st = add_input(in->cases, &in->n_cases, path, input, err, errsz);
+        } else if (report_is_sweep_dir(path)) {
+            st = add_input(in->sweeps, &in->n_sweeps, path, input, err, errsz);
+        }
     }
     closedir(dir);
-    if (!st && *n == 0) st = vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: no case files (*.ini) in this folder", input);
-    if (!st) qsort(list, (size_t)*n, sizeof *list, by_name);
     return st;
 }
 
-static void free_inputs(char **paths, int n)
+/* The case files and sweeps of input: a case file, a sweep case, a sweep
+ * output folder, or a folder of any of them (in name order). */
+static vbi_status list_inputs(const char *input, report_inputs *in, char *err, size_t errsz)
 {
-    for (int i = 0; paths && i < n; i++) free(paths[i]);
-    free(paths);
+    struct stat sb;
+    if (stat(input, &sb) != 0) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s", input, strerror(errno));
+    in->cases = calloc(MAX_CASE_FILES, sizeof *in->cases);
+    in->sweeps = calloc(MAX_CASE_FILES, sizeof *in->sweeps);
+    if (!in->cases || !in->sweeps) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    if (!S_ISDIR(sb.st_mode)) {
+        bool sweep = report_is_sweep_case(input);
+        return add_input(sweep ? in->sweeps : in->cases, sweep ? &in->n_sweeps : &in->n_cases, input, input, err,
+                         errsz);
+    }
+    if (report_is_sweep_dir(input)) return add_input(in->sweeps, &in->n_sweeps, input, input, err, errsz);
+    vbi_status st = list_folder(input, in, err, errsz);
+    if (!st && in->n_cases + in->n_sweeps == 0)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: no case files (*.ini) nor sweep folders (with sweep.csv) "
+                      "in this folder", input);
+    if (!st) qsort(in->cases, (size_t)in->n_cases, sizeof *in->cases, by_name);
+    if (!st) qsort(in->sweeps, (size_t)in->n_sweeps, sizeof *in->sweeps, by_name);
+    return st;
+}
+
+static void free_inputs(report_inputs *in)
+{
+    for (int i = 0; in->cases && i < in->n_cases; i++) free(in->cases[i]);
+    for (int i = 0; in->sweeps && i < in->n_sweeps; i++) free(in->sweeps[i]);
+    free(in->cases);
+    free(in->sweeps);
 }
 
 static bool id_taken(const vbi_study *s, int i)
@@ -168,24 +199,12 @@ static void signed_text(const char *v, char *out, size_t outsz)
     else snprintf(out, outsz, "%s", v);
 }
 
-static const char *key_unit(const char *key)
-{
-    const char *section, *name, *unit, *help;
-    size_t n = strcspn(key, ".");
-    for (int i = 0; vbi_case_key_info(i, &section, &name, &unit, &help); i++)
-        if (strlen(section) == n && strncmp(key, section, n) == 0 && strcmp(key + n + (key[n] == '.'), name) == 0)
-            return unit;
-    return "";
-}
-
 static void quantity(const char *key, const char *value, char *out, size_t outsz)
 {
     char v[160];
     signed_text(value, v, sizeof v);
-    const char *unit = strcmp(key, "motion.a") == 0 ? "m/s\xc2\xb2" : key_unit(key);
-    const char *name = strcmp(key, "motion.a") == 0 ? "a" : strcmp(key, "motion.v0") == 0 ? "v0" : key;
-    if (strcmp(unit, "m/s^2") == 0) unit = "m/s\xc2\xb2";
-    snprintf(out, outsz, "%s = %s%s%s", name, v, unit[0] ? " " : "", unit);
+    const char *unit = report_key_unit(key), *name = report_key_name(key);
+    if (snprintf(out, outsz, "%s = %s%s%s", name, v, unit[0] ? " " : "", unit) < 0) out[0] = '\0';
 }
 
 void report_run_label(const vbi_study *s, const vbi_study_run *r, char *out, size_t outsz)
@@ -247,7 +266,7 @@ static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const
         if (!wmm[i]) { st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); break; }
         for (long k = 0; k < r->n; k++) wmm[i][k] = 1e3 * r->w_mid[k];
         report_run_label(s, r, labels[i], sizeof labels[i]);
-        curves[i] = (vbi_figure_curve){labels[i], time_axis ? r->t : r->x_front, wmm[i], (int)r->n};
+        curves[i] = (vbi_figure_curve){labels[i], time_axis ? r->t : r->x_front, wmm[i], (int)r->n, false};
     }
     vbi_figure f = {
         .title = s->base.study.title[0] ? s->base.study.title : s->base.title,
@@ -271,24 +290,34 @@ static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const
     return st;
 }
 
-static vbi_status draw_figures(const vbi_study *s, int n, const char *build, report_figure *figs,
-                               vbi_report_stats *stats, char *err, size_t errsz)
+/* Every study's figure and every sweep's two (one for a sweep of one key). */
+static vbi_status draw_figures(const vbi_study *s, int n, report_sweep *sw, int n_sweeps, const char *build,
+                               report_figure *figs, vbi_report_stats *stats, char *err, size_t errsz)
 {
     vbi_figure_renderer *fr;
-    vbi_status st = vbi_figure_renderer_create(s[0].base.render.backend, &fr, err, errsz);
+    vbi_backend backend = n > 0 ? s[0].base.render.backend
+                          : sw[0].def ? sw[0].def->base.render.backend : VBI_BACKEND_AUTO;
+    vbi_status st = vbi_figure_renderer_create(backend, &fr, err, errsz);
     if (st) return st;
     snprintf(stats->backend, sizeof stats->backend, "%s", vbi_figure_renderer_backend(fr));
     for (int i = 0; i < n && !st; i++) st = draw_figure(fr, &s[i], build, &figs[i], err, errsz);
+    int figures = n;
+    for (int i = 0; i < n_sweeps && !st; i++) {
+        st = report_sweep_draw(fr, &sw[i], build, err, errsz);
+        figures += sw[i].grid.ny > 1 ? 2 : 1;
+    }
     vbi_figure_renderer_free(fr);
-    stats->figures = st ? 0 : n;
+    stats->figures = st ? 0 : figures;
     return st;
 }
 
 /* ---- the whole report ---------------------------------------------------- */
 
 typedef struct report_work {
-    char **paths;
-    int n;
+    report_inputs in;
+    int n;                  /* studies */
+    report_sweep *sweeps;
+    int n_sweeps;
     vbi_study *studies;
     report_figure *figures;
     report_animation *animations;
@@ -303,21 +332,44 @@ static void work_free(report_work *w)
     free(w->figures);
     free(w->animations);
     free(w->points);
-    free_inputs(w->paths, w->n);
+    for (int i = 0; w->sweeps && i < w->n_sweeps; i++) report_sweep_free(&w->sweeps[i]);
+    free(w->sweeps);
+    free_inputs(&w->in);
+}
+
+/* A sweep's id must differ from every study's and earlier sweep's. */
+static void unique_sweep_ids(report_work *w)
+{
+    for (int i = 0; i < w->n_sweeps; i++) {
+        char base[VBI_STUDY_ID_SIZE];
+        snprintf(base, sizeof base, "%.50s", w->sweeps[i].id);
+        for (int k = 2; k < 10000; k++) {
+            bool taken = false;
+            for (int j = 0; j < w->n; j++) taken |= strcmp(w->studies[j].id, w->sweeps[i].id) == 0;
+            for (int j = 0; j < i; j++) taken |= strcmp(w->sweeps[j].id, w->sweeps[i].id) == 0;
+            if (!taken || snprintf(w->sweeps[i].id, sizeof w->sweeps[i].id, "%s_%d", base, k) < 0) break;
+        }
+    }
 }
 
 static vbi_status load_all(report_work *w, const char *input, char *err, size_t errsz)
 {
-    vbi_status st = list_inputs(input, &w->paths, &w->n, err, errsz);
+    vbi_status st = list_inputs(input, &w->in, err, errsz);
     if (st) return st;
-    w->studies = calloc((size_t)w->n, sizeof *w->studies);
-    w->figures = calloc((size_t)w->n, sizeof *w->figures);
-    w->animations = calloc((size_t)w->n, sizeof *w->animations);
-    w->points = calloc((size_t)w->n * VBI_STUDY_MAX_VALUES, sizeof *w->points);
-    if (!w->studies || !w->figures || !w->animations || !w->points)
+    w->n = w->in.n_cases;
+    w->n_sweeps = w->in.n_sweeps;
+    /* one extra element each, so that a report of sweeps alone allocates something */
+    w->studies = calloc((size_t)w->n + 1, sizeof *w->studies);
+    w->figures = calloc((size_t)w->n + 1, sizeof *w->figures);
+    w->animations = calloc((size_t)w->n + 1, sizeof *w->animations);
+    w->points = calloc((size_t)w->n * VBI_STUDY_MAX_VALUES + 1, sizeof *w->points);
+    w->sweeps = calloc((size_t)w->n_sweeps + 1, sizeof *w->sweeps);
+    if (!w->studies || !w->figures || !w->animations || !w->points || !w->sweeps)
         return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-    for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->paths[i], err, errsz);
+    for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->in.cases[i], err, errsz);
     unique_ids(w->studies, w->n);
+    for (int i = 0; i < w->n_sweeps && !st; i++) st = report_sweep_open(&w->sweeps[i], w->in.sweeps[i], err, errsz);
+    unique_sweep_ids(w);
     return st;
 }
 
@@ -366,11 +418,15 @@ static vbi_status build(report_work *w, const char *input, const char *build_dir
                         vbi_report_stats *stats, char *err, size_t errsz)
 {
     double t0 = now_seconds();
-    vbi_status st = vbi_study_run_all(w->studies, w->n, o->threads, err, errsz);
+    vbi_status st = w->n > 0 ? vbi_study_run_all(w->studies, w->n, o->threads, err, errsz) : VBI_OK;
+    for (int i = 0; i < w->n_sweeps && !st; i++) {
+        st = report_sweep_run(&w->sweeps[i], build_dir, o->threads, err, errsz);
+        stats->runs += (int)w->sweeps[i].rows;
+    }
     double t1 = now_seconds();
     stats->seconds_simulate = t1 - t0;
     if (!st) st = write_data(w, build_dir, err, errsz);
-    if (!st) st = draw_figures(w->studies, w->n, build_dir, w->figures, stats, err, errsz);
+    if (!st) st = draw_figures(w->studies, w->n, w->sweeps, w->n_sweeps, build_dir, w->figures, stats, err, errsz);
     double t2 = now_seconds();
     stats->seconds_figures = t2 - t1;
     if (!st) st = make_animations(w, o, stats, err, errsz);
@@ -378,6 +434,7 @@ static vbi_status build(report_work *w, const char *input, const char *build_dir
     if (st) return st;
     report_doc d = {.input = input, .command = o->command, .build_dir = build_dir, .studies = w->studies,
                     .n_studies = w->n, .figures = w->figures, .animations = w->animations,
+                    .sweeps = w->sweeps, .n_sweeps = w->n_sweeps,
                     .max_bytes = o->max_bytes};
     vbi_claims_judge(w->points, claim_points(w), d.claims);
     for (int i = 0; i < VBI_CLAIMS; i++) stats->verdicts[i] = d.claims[i].verdict;
@@ -407,6 +464,7 @@ vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_re
     bool have_build = !st;
     if (!st) {
         stats->studies = w.n;
+        stats->sweeps = w.n_sweeps;
         for (int i = 0; i < w.n; i++) stats->runs += w.studies[i].n_runs;
         st = build(&w, input, build_dir, o, stats, err, errsz);
     }

@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "vbi/report.h"
+#include "vbi/sweep.h"
 
 typedef struct report_frame {
     uint8_t *bytes; /* WebP, from libwebp's allocator */
@@ -35,6 +36,61 @@ typedef struct report_figure {
     bool time_axis;
 } report_figure;
 
+#define REPORT_SWEEP_WORST 10
+
+/* A sweep in the report: a folder holding sweep.csv, or a case file with a
+ * [sweep] section that the report runs into its build folder. Drawn as a DAF
+ * map (two or more keys) and DAF against the x key. */
+typedef struct report_sweep {
+    char id[VBI_STUDY_ID_SIZE];
+    char source[VBI_PATH_SIZE];     /* the folder or case file */
+    char title[VBI_PATH_SIZE];      /* the case's title (summary.json's for a folder), or the id */
+    int scale;                      /* of its figures: their pixels per CSS pixel */
+    char csv[VBI_PATH_SIZE + 128];  /* the sweep.csv read */
+    vbi_sweep *def;                 /* a case file's definition, else NULL */
+    vbi_sweep_grid grid;            /* DAF over key_x (motion.v0 if swept) and key_y */
+    int n_keys;                     /* swept columns of the CSV */
+    char keys[VBI_SWEEP_MAX_AXES][VBI_SWEEP_KEY_SIZE];
+    double key_lo[VBI_SWEEP_MAX_AXES], key_hi[VBI_SWEEP_MAX_AXES];
+    long key_count[VBI_SWEEP_MAX_AXES]; /* distinct values */
+    long rows, failed;
+    char *header;                   /* the CSV's header line */
+    char *worst[REPORT_SWEEP_WORST]; /* its lines of the largest DAFs, largest first */
+    double worst_daf[REPORT_SWEEP_WORST];
+    int n_worst;
+    char worst_label[256];          /* "max DAF 1.679 at v0 = 50, a = 8" */
+    char map_file[VBI_STUDY_ID_SIZE + 32], curve_file[VBI_STUDY_ID_SIZE + 32];
+    char data_file[VBI_STUDY_ID_SIZE + 32];
+    vbi_figure_layout map_layout, curve_layout;
+    char curve_note[256];           /* which values of key_y the curves show */
+} report_sweep;
+
+/* True when path is a folder holding sweep.csv, summary.json or sweep.journal. */
+bool report_is_sweep_dir(const char *path);
+
+/* True when the case file at path has a [sweep] section. */
+bool report_is_sweep_case(const char *path);
+
+/* Reads a sweep folder (its sweep.csv checked and summarised) or a sweep
+ * case file's definition (run later by report_sweep_run). */
+vbi_status report_sweep_open(report_sweep *s, const char *path, char *err, size_t errsz);
+
+/* Runs a case file's sweep into build/sweeps/<id> and reads its sweep.csv;
+ * nothing to do for a folder. */
+vbi_status report_sweep_run(report_sweep *s, const char *build, int threads, char *err, size_t errsz);
+
+/* Draws the sweep's figures into build/figures and copies its CSV to build/data. */
+vbi_status report_sweep_draw(vbi_figure_renderer *fr, report_sweep *s, const char *build, char *err,
+                             size_t errsz);
+
+void report_sweep_free(report_sweep *s);
+
+/* The unit of a case key from the key table ("m/s²" for m/s^2), "" if none. */
+const char *report_key_unit(const char *key);
+
+/* The short name of a key in labels: "v0", "a", else the key. */
+const char *report_key_name(const char *key);
+
 typedef struct report_doc {
     const char *input;       /* as given on the command line */
     const char *command;     /* how the report was made, or NULL */
@@ -43,6 +99,8 @@ typedef struct report_doc {
     int n_studies;
     const report_figure *figures;      /* one per study */
     const report_animation *animations; /* one per study, n_frames 0 if none */
+    const report_sweep *sweeps;
+    int n_sweeps;
     vbi_claim claims[VBI_CLAIMS];
     size_t max_bytes;
 } report_doc;

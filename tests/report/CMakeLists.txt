@@ -28,3 +28,13 @@ foreach(t claims figure bad_studies files browser)
   set_tests_properties(report_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
                        ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
+
+# Sweeps: the DAF map's colours and marker, the worst-case label, bad sweep folders.
+add_executable(report_check_sweep check_sweep.c)
+target_link_libraries(report_check_sweep PRIVATE vbi)
+add_test(NAME report_sweep
+         COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DCHECK=$<TARGET_FILE:report_check_html>
+                 -DCHECK_SWEEP=$<TARGET_FILE:report_check_sweep> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
+set_tests_properties(report_sweep PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
+                     ENVIRONMENT "${VBI_GL_TEST_ENV}")

@@ -28,6 +28,55 @@ static void colour_near(const vbi_image *im, double x, double y, unsigned char o
         }
 }
 
+/* viridis at its ends and middle (matplotlib's values), and a 4 x 3 map:
+ * a cell's colour, the colour bar's range, a NaN cell grey, bad maps refused. */
+static void map_checks(vbi_figure_renderer *fr)
+{
+    char err[VBI_ERRMSG_SIZE];
+    unsigned char c[3];
+    vbi_figure_viridis(0, c);
+    CHECK(c[0] == 68 && c[1] == 1 && c[2] == 84, "viridis(0) = %d,%d,%d", c[0], c[1], c[2]);
+    vbi_figure_viridis(0.5, c);
+    CHECK(c[0] == 33 && c[1] == 144 && c[2] == 140, "viridis(0.5) = %d,%d,%d", c[0], c[1], c[2]);
+    vbi_figure_viridis(2, c);
+    CHECK(c[0] == 253 && c[1] == 231 && c[2] == 37, "viridis(2) clamps to viridis(1) = %d,%d,%d", c[0], c[1], c[2]);
+    double x[4] = {10, 20, 30, 40}, y[3] = {-1, 0, 1}, z[12];
+    for (int i = 0; i < 12; i++) z[i] = 1.0 + 0.1 * i; /* 1.0 .. 2.1 */
+    z[5] = NAN;                                         /* (20, 0) */
+    vbi_figure_map m = {4, 3, x, y, z, "DAF", true, 40, 1, "max"};
+    vbi_figure f = {.title = "Map", .x_label = "v0 (m/s)", .y_label = "a (m/s²)", .x_lo = NAN, .x_hi = NAN,
+                    .width = 800, .height = 500, .scale = 1, .map = &m};
+    vbi_image im, again;
+    vbi_figure_layout l;
+    CHECK(vbi_figure_draw(fr, &f, &im, &l, err, sizeof err) == VBI_OK, "map: %s", err);
+    CHECK(l.x_lo == 5 && l.x_hi == 45 && l.y_lo == -1.5 && l.y_hi == 1.5, "cell edges [%g, %g] x [%g, %g]", l.x_lo,
+          l.x_hi, l.y_lo, l.y_hi);
+    CHECK(fabs(l.z_lo - 1.0) < 1e-12 && fabs(l.z_hi - 2.1) < 1e-12 && l.bar_w > 0 && l.bar_x > l.area_x + l.area_w,
+          "bar [%g, %g] at x %g", l.z_lo, l.z_hi, l.bar_x);
+    /* cell (30, -1) = z[2] = 1.2, at the centre of its cell */
+    double X = l.area_x + l.area_w * (30 - l.x_lo) / (l.x_hi - l.x_lo);
+    double Y = l.area_y + l.area_h * (l.y_hi - (-1)) / (l.y_hi - l.y_lo);
+    vbi_figure_viridis((1.2 - 1.0) / 1.1, c);
+    const unsigned char *p = px(&im, (int)X, (int)Y);
+    CHECK(abs(p[0] - c[0]) <= 2 && abs(p[1] - c[1]) <= 2 && abs(p[2] - c[2]) <= 2, "cell colour %d,%d,%d want %d,%d,%d",
+          p[0], p[1], p[2], c[0], c[1], c[2]);
+    X = l.area_x + l.area_w * (20 - l.x_lo) / (l.x_hi - l.x_lo);
+    Y = l.area_y + l.area_h * 0.5;
+    p = px(&im, (int)X, (int)Y);
+    CHECK(p[0] == 214 && p[1] == 214 && p[2] == 214, "NaN cell grey, got %d,%d,%d", p[0], p[1], p[2]);
+    CHECK(vbi_figure_draw(fr, &f, &again, NULL, err, sizeof err) == VBI_OK &&
+              memcmp(im.rgba, again.rgba, (size_t)im.width * (size_t)im.height * 4) == 0, "map drawn twice, same pixels");
+    vbi_image_free(&im);
+    vbi_image_free(&again);
+    x[2] = 15; /* not ascending */
+    CHECK(vbi_figure_check(&f, err, sizeof err) == VBI_ERR_INPUT && strstr(err, "ascending"), "unsorted x: %s", err);
+    x[2] = 30;
+    vbi_figure_curve cv = {"c", x, y, 3, false};
+    f.curves = &cv;
+    f.n_curves = 1;
+    CHECK(vbi_figure_check(&f, err, sizeof err) == VBI_ERR_INPUT, "a map with curves is refused");
+}
+
 int main(void)
 {
     char err[VBI_ERRMSG_SIZE];
@@ -43,7 +92,7 @@ int main(void)
         y1[i] = 2.0;  /* flat lines: easy to find in pixels */
         y2[i] = 6.0;
     }
-    vbi_figure_curve curves[2] = {{"low", x, y1, N}, {"high", x, y2, N}};
+    vbi_figure_curve curves[2] = {{"low", x, y1, N, false}, {"high", x, y2, N, false}};
     vbi_figure f = {.title = "Two lines", .x_label = "x (m)", .y_label = "y (mm)", .x_lo = NAN, .x_hi = NAN,
                     .y_from_zero = true, .width = 800, .height = 500, .scale = 1, .curves = curves, .n_curves = 2};
     vbi_image a, b, big;
@@ -79,6 +128,7 @@ int main(void)
     vbi_image_free(&a);
     vbi_image_free(&b);
     vbi_image_free(&big);
+    map_checks(fr);
     vbi_figure_renderer_free(fr);
     return TEST_RESULT();
 }
