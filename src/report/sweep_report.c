@@ -379,7 +379,7 @@ static vbi_status draw_curves(vbi_figure_renderer *fr, report_sweep *s, const ch
 {
     const vbi_sweep_grid *g = &s->grid;
     int rows[VBI_FIGURE_MAX_CURVES], n = pick_rows(g->ny, rows);
-    char labels[VBI_FIGURE_MAX_CURVES][96], title[512], xl[128], note[256], path[VBI_PATH_SIZE + 128];
+    char labels[VBI_FIGURE_MAX_CURVES][256], title[512], xl[128], note[256], path[VBI_PATH_SIZE + 128];
     vbi_figure_curve curves[VBI_FIGURE_MAX_CURVES];
     for (int i = 0; i < n; i++) {
         char v[48];
