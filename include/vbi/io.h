@@ -25,6 +25,9 @@ vbi_status vbi_atomic_commit(vbi_atomic_file *af, char *err, size_t errsz);
 /* Closes and removes the partial file (after an error elsewhere). */
 void vbi_atomic_abandon(vbi_atomic_file *af);
 
+/* Writes text and a final newline to path through a .partial file. */
+vbi_status vbi_write_text_file(const char *path, const char *text, char *err, size_t errsz);
+
 /* Creates a directory and its parents (as mkdir -p). */
 vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz);
 

@@ -47,6 +47,16 @@ void vbi_atomic_abandon(vbi_atomic_file *af)
     }
 }
 
+vbi_status vbi_write_text_file(const char *path, const char *text, char *err, size_t errsz)
+{
+    vbi_atomic_file af;
+    vbi_status st = vbi_atomic_open(&af, path, err, errsz);
+    if (st) return st;
+    fputs(text, af.f);
+    fputc('\n', af.f);
+    return vbi_atomic_commit(&af, err, errsz);
+}
+
 vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz)
 {
     char buf[1024];

@@ -73,13 +73,7 @@ vbi_status vbi_summary_write(const char *path, const vbi_case *c, const vbi_mode
     char *text = root ? cJSON_Print(root) : NULL;
     cJSON_Delete(root);
     if (!text) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory writing '%s'", path);
-    vbi_atomic_file af;
-    vbi_status st = vbi_atomic_open(&af, path, err, errsz);
-    if (st == VBI_OK) {
-        fputs(text, af.f);
-        fputc('\n', af.f);
-        st = vbi_atomic_commit(&af, err, errsz);
-    }
+    vbi_status st = vbi_write_text_file(path, text, err, errsz);
     free(text);
     return st;
 }

@@ -188,13 +188,7 @@ vbi_status sweep_summary_write(const char *path, const sweep_summary *sm, const 
     char *text = cJSON_Print(root);
     cJSON_Delete(root);
     if (!text) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory writing '%s'", path);
-    vbi_atomic_file af;
-    vbi_status st = vbi_atomic_open(&af, path, err, errsz);
-    if (st == VBI_OK) {
-        fputs(text, af.f);
-        fputc('\n', af.f);
-        st = vbi_atomic_commit(&af, err, errsz);
-    }
+    vbi_status st = vbi_write_text_file(path, text, err, errsz);
     free(text);
     return st;
 }
