@@ -55,6 +55,10 @@ static void values_and_overrides(void)
     CHECK(vbi_case_validate(&c, err, sizeof err) == VBI_ERR_INPUT && strstr(err, "--set") &&
               strstr(err, "bridge.mass"),
           "override named in message: %s", err);
+    CHECK(vbi_case_check_key(&c, "bridge.mass", err, sizeof err) == VBI_ERR_INPUT &&
+              strstr(err, "bridge.mass"), "one key's range: %s", err);
+    CHECK(vbi_case_check_key(&c, "bridge.span", err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_case_check_key(&c, "bridge.nothing", err, sizeof err) == VBI_ERR_INPUT, "unknown key");
     CHECK(vbi_case_set(&c, "bridge.mass=15300", err, sizeof err) == VBI_OK, "%s", err);
     CHECK(vbi_case_set(&c, "vehicle.cg_to_rear=4", err, sizeof err) == VBI_OK, "%s", err);
     CHECK(vbi_case_validate(&c, err, sizeof err) == VBI_ERR_INPUT && strstr(err, "cg_to_rear"),

@@ -170,6 +170,10 @@ vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t e
  * where its value came from and what is allowed. */
 vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz);
 
+/* Checks only the range of key "section.key" (not its relations to other
+ * keys), with vbi_case_validate's message. */
+vbi_status vbi_case_check_key(const vbi_case *c, const char *name, char *err, size_t errsz);
+
 /* The documented keys, for help text and tests: for i = 0, 1, ... fills the
  * key's section, name, unit and description and returns true; false past the
  * last key. */

@@ -50,39 +50,58 @@ static void range_text(const key_def *k, char *buf, size_t bufsz)
         snprintf(buf, bufsz, "must be %s%g%s%s", hi, k->hi, *k->unit ? " " : "", k->unit);
 }
 
+/* The range of one key of the table. */
+static vbi_status check_range(const vbi_case *c, const key_def *k, char *err, size_t errsz)
+{
+    if (k->range == RANGE_NONE) return VBI_OK;
+    const char *field = (const char *)c + k->offset;
+    char allowed[128];
+    range_text(k, allowed, sizeof allowed);
+    if (k->type == KEY_LIST) {
+        for (int j = 0; j < c->output.n_probes; j++)
+            if (!in_range(k, c->output.probes[j]))
+                return key_error(c, k->section, k->name, err, errsz, c->output.probes[j], allowed);
+        return VBI_OK;
+    }
+    double v;
+    switch (k->type) {
+    case KEY_DOUBLE: v = *(const double *)field; break;
+    case KEY_AUTO_DOUBLE:
+        v = *(const double *)field;
+        if (isnan(v)) return VBI_OK; /* auto */
+        break;
+    case KEY_INT: v = *(const int *)field; break;
+    case KEY_LONG: v = (double)*(const long *)field; break;
+    default: return VBI_OK;
+    }
+    if (!isfinite(v)) return key_error(c, k->section, k->name, err, errsz, v, "must be finite");
+    if (!in_range(k, v)) return key_error(c, k->section, k->name, err, errsz, v, allowed);
+    return VBI_OK;
+}
+
 static vbi_status check_ranges(const vbi_case *c, char *err, size_t errsz)
 {
     int n;
     const key_def *table = case_key_table(&n);
     for (int i = 0; i < n; i++) {
-        const key_def *k = &table[i];
-        if (k->range == RANGE_NONE) continue;
-        const char *field = (const char *)c + k->offset;
-        char allowed[128];
-        range_text(k, allowed, sizeof allowed);
-        if (k->type == KEY_LIST) {
-            for (int j = 0; j < c->output.n_probes; j++)
-                if (!in_range(k, c->output.probes[j]))
-                    return key_error(c, k->section, k->name, err, errsz, c->output.probes[j],
-                                     allowed);
-            continue;
-        }
-        double v;
-        switch (k->type) {
-        case KEY_DOUBLE: v = *(const double *)field; break;
-        case KEY_AUTO_DOUBLE:
-            v = *(const double *)field;
-            if (isnan(v)) continue; /* auto */
-            break;
-        case KEY_INT: v = *(const int *)field; break;
-        case KEY_LONG: v = (double)*(const long *)field; break;
-        default: continue;
-        }
-        if (!isfinite(v))
-            return key_error(c, k->section, k->name, err, errsz, v, "must be finite");
-        if (!in_range(k, v)) return key_error(c, k->section, k->name, err, errsz, v, allowed);
+        vbi_status st = check_range(c, &table[i], err, errsz);
+        if (st) return st;
     }
     return VBI_OK;
+}
+
+vbi_status vbi_case_check_key(const vbi_case *c, const char *name, char *err, size_t errsz)
+{
+    const char *dot = strchr(name, '.');
+    char section[64];
+    if (!dot || (size_t)(dot - name) >= sizeof section)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "unknown key '%s'", name);
+    memcpy(section, name, (size_t)(dot - name));
+    section[dot - name] = '\0';
+    int idx = case_key_find(section, dot + 1);
+    if (idx < 0) return vbi_fail(err, errsz, VBI_ERR_INPUT, "unknown key '%s'", name);
+    int n;
+    return check_range(c, &case_key_table(&n)[idx], err, errsz);
 }
 
 vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz)

@@ -208,19 +208,6 @@ static int sweep_section(void *user, const char *section, const char *key, const
 
 /* ---- checks, the run count and the hash ------------------------------- */
 
-/* Whether a validation message blames the swept key itself: validate.c
- * starts each message with "ORIGIN: section.key = value:", and a swept value
- * is applied as a --set. A relation between keys that fails only for this
- * base (v0 = 0 with the base's a = 0, say) blames another key or none, and
- * may hold in the sweep's own combinations: those become rows of status
- * "input" rather than a rejected sweep. */
-static bool blames_key(const char *msg, const char *key)
-{
-    char prefix[VBI_SWEEP_KEY_SIZE + 16];
-    snprintf(prefix, sizeof prefix, "--set: %s = ", key);
-    return strncmp(msg, prefix, strlen(prefix)) == 0;
-}
-
 /* Values of a range checked up front: all of a short one; of a long one
  * (validation costs ~20 us a value) both ends and evenly spread points,
  * which finds a bound or a non-integer step; a value that slips through
@@ -236,8 +223,10 @@ static long next_checked(const vbi_sweep_axis *ax, long k)
     return next < ax->count - CHECK_ENDS ? next : ax->count - CHECK_ENDS;
 }
 
-/* Every value of every axis must set (parse) on the base case, and must not
- * break its key's own range there. */
+/* Every value of every axis must set (parse) on the base case and lie in its
+ * key's own range. A relation between keys that fails only for this base
+ * (v0 = 0 with the base's a < 0, say) may hold in the sweep's own
+ * combinations: those become rows of status "input", not a rejected sweep. */
 static vbi_status check_values(const vbi_sweep *s, const char *path, char *err, size_t errsz)
 {
     vbi_case *scratch = malloc(sizeof *scratch);
@@ -251,9 +240,7 @@ static vbi_status check_values(const vbi_sweep *s, const char *path, char *err, 
             vbi_sweep_axis_value(ax, k, value, sizeof value);
             snprintf(assign, sizeof assign, "%s=%s", ax->key, value);
             st = vbi_case_set(scratch, assign, msg, sizeof msg);
-            if (st == VBI_OK && vbi_case_validate(scratch, msg, sizeof msg) != VBI_OK &&
-                blames_key(msg, ax->key))
-                st = VBI_ERR_INPUT;
+            if (st == VBI_OK) st = vbi_case_check_key(scratch, ax->key, msg, sizeof msg);
             if (st != VBI_OK)
                 vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: [sweep] %s: value '%s' is invalid: %s",
                          path, ax->line, ax->key, value, msg);
