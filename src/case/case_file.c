@@ -81,7 +81,7 @@ static const key_def key_table[] = {
     {"physics", "gravity", KEY_DOUBLE, OFF(physics.gravity), NULL, POS, "m/s^2", "g"},
 
     {"solver", "method", KEY_ENUM, OFF(solver.method), method_names, ANY, "",
-     "erk (ARKODE Dormand-Prince 5(4)) or bdf (CVODE)"},
+     "erk (ARKODE explicit Runge-Kutta, see solver.erk_table) or bdf (CVODE)"},
     {"solver", "erk_table", KEY_ENUM, OFF(solver.erk_table), erk_table_names, ANY, "",
      "auto (Dormand-Prince below 20 modes, else Zonneveld), dormand_prince or zonneveld"},
     {"solver", "rtol", KEY_DOUBLE, OFF(solver.rtol), NULL, RANGE_LO | RANGE_HI, 1e-14, 1e-2, "",
