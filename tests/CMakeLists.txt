@@ -24,6 +24,10 @@ set_tests_properties(cli_bad_input PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_D
 add_test(NAME readme_keys COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_keys.sh $<TARGET_FILE:vbi_cli>)
 set_tests_properties(readme_keys PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+add_test(NAME report_keeps_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_keeps_files.sh $<TARGET_FILE:vbi_cli>)
+set_tests_properties(report_keeps_files PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" LABELS report)
+
 # The command-line contract users' scripts rely on, checked by the shared tool.
 find_program(PYTHON3 python3 REQUIRED)
 set(VBI_CONTRACT_TOOL ${CMAKE_SOURCE_DIR}/../shared/tools/check-contract)

@@ -15,7 +15,6 @@
 #include "vbi/io.h"
 
 #define BUILD_DIR_NAME ".vbi-report.partial"
-#define OLD_DIR_PREFIX ".vbi-report.old-"
 #define MAX_CASE_FILES 256
 
 vbi_report_options vbi_report_defaults(void)
@@ -134,9 +133,13 @@ static void unique_ids(vbi_study *s, int n)
 
 /* ---- the build folder ----------------------------------------------------- */
 
-/* Removes a folder the report made (files in it and in its subfolders). */
+/* Removes a folder the report made (files in it and in its subfolders). A
+ * symbolic link is removed as a name only: nothing behind it is touched. */
 static void remove_tree(const char *path)
 {
+    struct stat top;
+    if (lstat(path, &top) != 0) return;
+    if (!S_ISDIR(top.st_mode)) { remove(path); return; }
     DIR *dir = opendir(path);
     if (!dir) return;
     struct dirent *e;
@@ -144,35 +147,41 @@ static void remove_tree(const char *path)
     while ((e = readdir(dir))) {
         if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
         snprintf(child, sizeof child, "%s/%s", path, e->d_name);
-        struct stat sb;
-        if (lstat(child, &sb) == 0 && S_ISDIR(sb.st_mode)) remove_tree(child);
-        else remove(child);
+        remove_tree(child);
     }
     closedir(dir);
     rmdir(path);
 }
 
-/* Moves build/name over out/name; an old folder of that name goes away. */
+/* Moves build/name to out/name. A folder is merged file by file: the
+ * report's files replace their namesakes, anything else already in out/name
+ * stays, and nothing is ever deleted there. */
 static vbi_status move_into_place(const char *build, const char *out, const char *name, bool is_dir,
                                   char *err, size_t errsz)
 {
-    char from[VBI_PATH_SIZE * 2], to[VBI_PATH_SIZE * 2], old[VBI_PATH_SIZE * 2];
+    char from[VBI_PATH_SIZE * 2], to[VBI_PATH_SIZE * 2];
     snprintf(from, sizeof from, "%s/%s", build, name);
     snprintf(to, sizeof to, "%s/%s", out, name);
-    snprintf(old, sizeof old, "%s/" OLD_DIR_PREFIX "%s", out, name);
-    struct stat sb;
-    bool had_old = is_dir && stat(to, &sb) == 0;
-    if (had_old) {
-        remove_tree(old);
-        if (rename(to, old) != 0)
-            return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move the old %s aside: %s", to, strerror(errno));
+    if (!is_dir) {
+        if (rename(from, to) != 0)
+            return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", to, strerror(errno));
+        return VBI_OK;
     }
-    if (rename(from, to) != 0) {
-        if (had_old) rename(old, to);
-        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", to, strerror(errno));
+    vbi_status st = vbi_make_dirs(to, err, errsz);
+    if (st) return st;
+    DIR *dir = opendir(from);
+    if (!dir) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read %s: %s", from, strerror(errno));
+    struct dirent *e;
+    while (st == VBI_OK && (e = readdir(dir))) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        char src[VBI_PATH_SIZE * 3], dst[VBI_PATH_SIZE * 3];
+        snprintf(src, sizeof src, "%s/%s", from, e->d_name);
+        snprintf(dst, sizeof dst, "%s/%s", to, e->d_name);
+        if (rename(src, dst) != 0)
+            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", dst, strerror(errno));
     }
-    if (had_old) remove_tree(old);
-    return VBI_OK;
+    closedir(dir);
+    return st;
 }
 
 static vbi_status make_build_dir(const char *out, char *build, size_t buildsz, char *err, size_t errsz)
