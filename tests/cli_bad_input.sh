@@ -40,6 +40,8 @@ expect 1 "case.ini:3" "vehicle.body_mass" -- "$(case_file '' '[vehicle]' 'body_m
 expect 1 "case.ini:2" "bridge.EI" -- "$(case_file '[bridge]' 'EI = 0')"
 expect 1 "case.ini:2" "syntax error" -- "$(case_file '[bridge]' 'this line has no equals sign')"
 expect 1 "case.ini:3" "set twice" -- "$(case_file '[bridge]' 'span = 100' 'span = 90')"
+expect 1 "case.ini:2" "longer than" -- "$(case_file '[bridge]' "; $(printf 'x%.0s' $(seq 1 250))" 'span = 100')"
+expect 1 "case.ini:1" "before any [section]" -- "$(case_file 'span = 100' '[bridge]')"
 expect 1 "bridge.modes" "<= 500" -- $good --set bridge.modes=501
 expect 1 "bridge.modes" ">= 1" -- $good --set bridge.modes=0
 expect 1 "bridge.modes" "integer" -- $good --set bridge.modes=2.5
@@ -60,6 +62,13 @@ expect 1 "section.key=value" -- $good --set motion
 expect 1 "before the span" -- $good --set motion.front_start=-100 --set motion.v0=5 --set motion.a=-1
 expect 1 "beyond the span" -- $good --set motion.front_start=200
 expect 2 "solver failed" "max_steps" -- $good --set solver.max_steps=10
+
+# a failing run into a folder of an earlier good run leaves none of its files
+"$vbi" run $good -o "$work/again" -q
+"$vbi" run $good -o "$work/again" --set solver.max_steps=10 2>/dev/null
+if [ -e "$work/again/history.csv" ] || [ -e "$work/again/summary.json" ]; then
+    fails=$((fails + 1)); echo "FAIL: a failed run left the earlier run's files"
+else passes=$((passes + 1)); fi
 
 echo "cli_bad_input: $passes passed, $fails failed"
 [ $fails -eq 0 ]

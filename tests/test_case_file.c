@@ -64,6 +64,11 @@ static void values_and_overrides(void)
     CHECK(vbi_case_validate(&c, err, sizeof err) == VBI_ERR_INPUT && strstr(err, "cg_to_rear"),
           "cg_to_rear beyond the spacing: %s", err);
 
+    write_file(path, "[bridge]\n  span = 61\n\tmodes = 5\n");
+    vbi_case_defaults(&c);
+    CHECK(vbi_case_load(&c, path, err, sizeof err) == VBI_OK && c.bridge.span == 61.0 &&
+              c.bridge.modes == 5, "indented keys are keys, not continuations: %s", err);
+
     write_file(path, "[bridge]\nspan = 60\n\n[vehicle]\nbody_mass = -5\n");
     vbi_case_defaults(&c);
     CHECK(vbi_case_load(&c, path, err, sizeof err) == VBI_OK, "%s", err);

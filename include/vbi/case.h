@@ -170,6 +170,9 @@ vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t e
  * where its value came from and what is allowed. */
 vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz);
 
+/* Where key "section.key" got its value: "FILE:LINE", "--set" or "default". */
+const char *vbi_case_key_origin(const vbi_case *c, const char *name, char *buf, size_t bufsz);
+
 /* Checks only the range of key "section.key" (not its relations to other
  * keys), with vbi_case_validate's message. */
 vbi_status vbi_case_check_key(const vbi_case *c, const char *name, char *err, size_t errsz);

@@ -28,6 +28,11 @@ void vbi_atomic_abandon(vbi_atomic_file *af);
 /* Writes text and a final newline to path through a .partial file. */
 vbi_status vbi_write_text_file(const char *path, const char *text, char *err, size_t errsz);
 
+/* Removes an earlier output file (a regular file or a link, never a
+ * folder) so that a failed run cannot leave the previous run's file looking
+ * like this one's. A missing file is fine. */
+vbi_status vbi_remove_output(const char *path, char *err, size_t errsz);
+
 /* Creates a directory and its parents (as mkdir -p). */
 vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz);
 

@@ -24,7 +24,7 @@ static const char *const axis_names[] = {"time", "front_position", NULL};
 #define ANY RANGE_NONE, 0, 0
 
 static const key_def key_table[] = {
-    {"case", "title", KEY_STRING, OFF(title), NULL, ANY, "", "title shown in frames and reports"},
+    {"case", "title", KEY_STRING, OFF(title), NULL, ANY, "", "title shown in frames and reports (default: the case file's name)"},
 
     {"bridge", "span", KEY_DOUBLE, OFF(bridge.span), NULL, POS, "m", "span L"},
     {"bridge", "mass", KEY_DOUBLE, OFF(bridge.mass), NULL, POS, "kg/m", "mass per length m"},
@@ -339,18 +339,26 @@ typedef struct parse_state {
 } parse_state;
 
 /* fgets for ini_parse_stream that counts lines, so the handler knows where it is. */
+/* A line that does not fit ends the parse (as end of file) with a message:
+ * libinih would otherwise read its rest as a line of its own. Leading blanks
+ * are dropped so that an indented key is a key, not libinih's continuation
+ * of the previous value. */
 static char *counting_reader(char *buf, int size, void *stream)
 {
     parse_state *ps = stream;
+    if (ps->line_too_long) return NULL;
     char *r = fgets(buf, size, ps->file);
-    if (r) {
-        ps->line++;
-        size_t n = strlen(buf);
-        if (n == (size_t)size - 1 && buf[n - 1] != '\n' && !feof(ps->file)) ps->line_too_long = true;
-        const char *p = buf;
-        while (isspace((unsigned char)*p)) p++;
-        if (*p == '[') ps->section_line = ps->line;
+    if (!r) return NULL;
+    ps->line++;
+    size_t n = strlen(buf);
+    if (n == (size_t)size - 1 && buf[n - 1] != '\n' && !feof(ps->file)) {
+        ps->line_too_long = true;
+        return NULL;
     }
+    size_t blanks = 0;
+    while (buf[blanks] == ' ' || buf[blanks] == '\t') blanks++;
+    if (blanks) memmove(buf, buf + blanks, n - blanks + 1);
+    if (buf[0] == '[') ps->section_line = ps->line;
     return r;
 }
 
@@ -377,9 +385,10 @@ static int on_ini_entry(void *user, const char *section, const char *name, const
     char where[VBI_PATH_SIZE + 32];
     if (ps->failed) return 1;
     snprintf(where, sizeof where, "%s:%d", ps->path, ps->line);
-    if (ps->line_too_long) {
-        vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT, "%s: line longer than %d characters", where,
-                 INI_MAX_LINE - 2);
+    if (section[0] == '\0') {
+        vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
+                 "%s: '%s' comes before any [section]; keys belong to a section such as [bridge]",
+                 where, name);
         ps->failed = true;
         return 0;
     }
@@ -455,6 +464,9 @@ vbi_status vbi_case_load_with(vbi_case *c, const char *path, vbi_case_section_fn
     int rc = ini_parse_stream(counting_reader, &ps, on_ini_entry, &ps);
     fclose(f);
     if (ps.failed) return VBI_ERR_INPUT;
+    if (ps.line_too_long)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: line longer than %d characters", path,
+                        ps.line, INI_MAX_LINE - 2);
     if (rc < 0)
         return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read case file '%s'", path);
     if (rc > 0)

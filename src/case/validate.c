@@ -90,6 +90,16 @@ static vbi_status check_ranges(const vbi_case *c, char *err, size_t errsz)
     return VBI_OK;
 }
 
+const char *vbi_case_key_origin(const vbi_case *c, const char *name, char *buf, size_t bufsz)
+{
+    const char *dot = strchr(name, '.');
+    char section[64];
+    if (!dot || (size_t)(dot - name) >= sizeof section) return "default";
+    memcpy(section, name, (size_t)(dot - name));
+    section[dot - name] = '\0';
+    return origin(c, case_key_find(section, dot + 1), buf, bufsz);
+}
+
 vbi_status vbi_case_check_key(const vbi_case *c, const char *name, char *err, size_t errsz)
 {
     const char *dot = strchr(name, '.');

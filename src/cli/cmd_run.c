@@ -50,6 +50,9 @@ int cmd_run(int argc, char **argv)
                                          "history.csv", err, sizeof err);
     if (st == VBI_OK) st = vbi_join_path(summary_path, sizeof summary_path, args.out_dir,
                                          "summary.json", err, sizeof err);
+    /* a run that fails must not leave the last run's files behind */
+    if (st == VBI_OK) st = vbi_remove_output(summary_path, err, sizeof err);
+    if (st == VBI_OK) st = vbi_remove_output(history_path, err, sizeof err);
     vbi_history_writer *history = NULL;
     if (st == VBI_OK) st = vbi_history_open(&history, history_path, &m, err, sizeof err);
     vbi_run_result result;

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "vbi/io.h"
 
@@ -55,6 +56,18 @@ vbi_status vbi_write_text_file(const char *path, const char *text, char *err, si
     fputs(text, af.f);
     fputc('\n', af.f);
     return vbi_atomic_commit(&af, err, errsz);
+}
+
+vbi_status vbi_remove_output(const char *path, char *err, size_t errsz)
+{
+    struct stat st;
+    if (lstat(path, &st) != 0) return VBI_OK;
+    if (S_ISDIR(st.st_mode))
+        return vbi_fail(err, errsz, VBI_ERR_IO, "'%s' is a folder where an output file goes", path);
+    if (unlink(path) != 0)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot remove the earlier '%s': %s", path,
+                        strerror(errno));
+    return VBI_OK;
 }
 
 vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz)

@@ -87,15 +87,18 @@ static bool axle_on_span(const vbi_model *m, double x)
 
 /* MODEL.md's default end: the rear axle's exit, or three fundamental periods
  * after a stop with an axle on the span. */
-static vbi_status default_end(vbi_model *m, char *err, size_t errsz)
+static vbi_status default_end(vbi_model *m, const vbi_case *c, char *err, size_t errsz)
 {
+    char where_x[VBI_PATH_SIZE + 16], where_a[VBI_PATH_SIZE + 16];
+    const char *origin_x = vbi_case_key_origin(c, "motion.front_start", where_x, sizeof where_x);
+    const char *origin_a = vbi_case_key_origin(c, "motion.a", where_a, sizeof where_a);
     double rear_x0 = m->front_start - m->axle_spacing;
     double t_exit = vbi_time_to_travel(m, m->span - rear_x0);
     if (rear_x0 >= m->span)
         return vbi_fail(err, errsz, VBI_ERR_INPUT,
-                        "motion.front_start = %g: the rear axle starts beyond the span (L = %g m); "
-                        "set motion.t_end to simulate anyway",
-                        m->front_start, m->span);
+                        "%s: motion.front_start = %g: the rear axle starts beyond the span "
+                        "(L = %g m); set motion.t_end to simulate anyway",
+                        origin_x, m->front_start, m->span);
     if (isfinite(t_exit)) {
         m->t_end = t_exit;
         return VBI_OK;
@@ -107,9 +110,9 @@ static vbi_status default_end(vbi_model *m, char *err, size_t errsz)
             return VBI_OK;
         }
         return vbi_fail(err, errsz, VBI_ERR_INPUT,
-                        "motion: the vehicle stops at x_front = %g m, before the span "
-                        "(v0 = %g, a = %g); set motion.t_end to simulate anyway",
-                        k.x[VBI_FRONT], m->v0, m->a);
+                        "%s: motion.a = %g: the vehicle stops at x_front = %g m, before the span "
+                        "(v0 = %g); set motion.t_end to simulate anyway",
+                        origin_a, m->a, k.x[VBI_FRONT], m->v0);
     }
     return vbi_fail(err, errsz, VBI_ERR_INPUT, "motion: the vehicle never leaves the span; set motion.t_end");
 }
@@ -128,16 +131,19 @@ vbi_status vbi_model_init(vbi_model *m, const vbi_case *c, char *err, size_t err
     m->gravity = c->physics.gravity;
 
     if (isnan(c->motion.t_end)) {
-        vbi_status st = default_end(m, err, errsz);
+        vbi_status st = default_end(m, c, err, errsz);
         if (st) return st;
     } else {
         m->t_end = c->motion.t_end;
     }
-    if (m->t_end / c->output.step > MAX_SAMPLES)
+    if (m->t_end / c->output.step > MAX_SAMPLES) {
+        char where[VBI_PATH_SIZE + 16];
         return vbi_fail(err, errsz, VBI_ERR_INPUT,
-                        "output.step = %g s: a run of %g s would write more than %.0f history rows; "
-                        "raise output.step or shorten motion.t_end",
-                        c->output.step, m->t_end, MAX_SAMPLES);
+                        "%s: output.step = %g s: a run of %g s would write more than %.0f history "
+                        "rows; raise output.step or shorten motion.t_end",
+                        vbi_case_key_origin(c, "output.step", where, sizeof where), c->output.step,
+                        m->t_end, MAX_SAMPLES);
+    }
     collect_events(m);
 
     m->n_probes = c->output.n_probes;

@@ -39,6 +39,8 @@ static int format_number(double v, char *out)
     if (v == 0.0) { *p++ = '0'; return 1; }
     if (!isfinite(v)) return sprintf(out, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
     if (v < 0.0) { *p++ = '-'; v = -v; }
+    /* below 1e-290 the power of ten would overflow: the rare exact path */
+    if (v < 1e-290) return (int)(p - out) + sprintf(p, "%.9e", v);
     /* decimal exponent from the binary one, floor((e2 - 1) log10 2) by the
      * integer identity 78913 / 2^18 ~ log10 2 (exact for |e2| < 1700): off
      * by at most one, fixed below */
