@@ -412,12 +412,35 @@ static vbi_status make_animations(report_work *w, const vbi_report_options *o, v
     return st;
 }
 
+/* The claims are about the paper's bridge and vehicle: a run that changes
+ * any bridge, vehicle or physics key (or the mode count) is no evidence. */
+static bool is_paper_model(const vbi_case *c)
+{
+    static const char *const sections[] = {"bridge", "vehicle", "physics"};
+    vbi_case paper;
+    vbi_case_defaults(&paper);
+    const char *section, *name, *unit, *help;
+    for (int i = 0; vbi_case_key_info(i, &section, &name, &unit, &help); i++) {
+        bool model_key = false;
+        for (size_t k = 0; k < sizeof sections / sizeof sections[0]; k++)
+            model_key |= strcmp(section, sections[k]) == 0;
+        if (!model_key) continue;
+        char key[96], a[256], b[256];
+        snprintf(key, sizeof key, "%s.%s", section, name);
+        vbi_case_get(c, key, a, sizeof a);
+        vbi_case_get(&paper, key, b, sizeof b);
+        if (strcmp(a, b) != 0) return false;
+    }
+    return true;
+}
+
 static int claim_points(const report_work *w)
 {
     int n = 0;
     for (int i = 0; i < w->n; i++)
         for (int r = 0; r < w->studies[i].n_runs; r++) {
             const vbi_study_run *run = &w->studies[i].runs[r];
+            if (!is_paper_model(&run->c)) continue;
             w->points[n++] = (vbi_claim_point){run->c.motion.v0, run->c.motion.a, run->result.w_mid_max};
         }
     return n;
