@@ -126,7 +126,7 @@ static void print_worst(const vbi_sweep *s, const vbi_sweep_stats *st)
     vbi_sweep_run_indices(s, st->worst_run, idx);
     printf("  worst DAF %.6g at run %ld:", st->worst_daf, st->worst_run);
     for (int a = 0; a < s->n_axes; a++) {
-        char value[128];
+        char value[VBI_SWEEP_VALUE_SIZE];
         vbi_sweep_axis_value(&s->axes[a], idx[a], value, sizeof value);
         printf(" %s = %s", s->axes[a].key, value);
     }

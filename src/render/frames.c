@@ -1,12 +1,15 @@
 /* The frame loop: draw and read back on this thread (it owns the GL
  * context), encode and write PNGs on worker threads meanwhile. Each frame's
  * file depends only on its pixels, so the threads do not affect the bytes. */
+#include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -66,10 +69,11 @@ static void *worker(void *arg)
         int i = (int)p->queue[p->q_head];
         p->q_head = (p->q_head + 1) % p->n_slots;
         p->q_count--;
+        bool failed = p->status != VBI_OK; /* read under the lock: workers write it */
         pthread_mutex_unlock(&p->lock);
         char err[VBI_ERRMSG_SIZE];
         double t0 = now_seconds();
-        vbi_status st = p->status ? VBI_OK : encode(p, &p->slots[i], err, sizeof err);
+        vbi_status st = failed ? VBI_OK : encode(p, &p->slots[i], err, sizeof err);
         double dt = now_seconds() - t0;
         pthread_mutex_lock(&p->lock);
         p->encode_seconds += dt;
@@ -176,6 +180,44 @@ static vbi_status video_close(video *v, bool commit, char *err, size_t errsz)
     return VBI_OK;
 }
 
+/* ---- stale frames ---------------------------------------------------------- */
+
+/* True for exactly frame_<digits>.png. */
+static bool is_frame_name(const char *name)
+{
+    if (strncmp(name, "frame_", 6) != 0) return false;
+    const char *d = name + 6, *q = d;
+    while (isdigit((unsigned char)*q)) q++;
+    return q > d && strcmp(q, ".png") == 0;
+}
+
+/* Removes the regular files named frame_<digits>.png in dir (lstat: links and
+ * anything else are left alone), so that no frame of an earlier, longer run
+ * survives and a failed run leaves no partial set. */
+static vbi_status remove_frames(const char *dir, char *err, size_t errsz)
+{
+    DIR *d = opendir(dir);
+    if (!d) {
+        if (errno == ENOENT) return VBI_OK;
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read %s: %s", dir, strerror(errno));
+    }
+    vbi_status st = VBI_OK;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        if (!is_frame_name(e->d_name)) continue;
+        char path[VBI_PATH_SIZE + 300];
+        int n = snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (n < 0 || (size_t)n >= sizeof path) continue;
+        struct stat sb;
+        if (lstat(path, &sb) != 0 || !S_ISREG(sb.st_mode)) continue;
+        if (unlink(path) != 0 && errno != ENOENT && !st)
+            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot remove the old frame %s: %s", path,
+                          strerror(errno));
+    }
+    closedir(d);
+    return st;
+}
+
 /* ---- the loop -------------------------------------------------------------- */
 
 static vbi_status pool_start(pool *p, const vbi_renderer *r, const vbi_render_output *out,
@@ -268,7 +310,9 @@ vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
     memset(stats, 0, sizeof *stats);
     double start = now_seconds();
     vbi_status st = VBI_OK;
-    if (out->write_png && !out->sink) st = vbi_make_dirs(out->dir, err, errsz);
+    bool to_dir = out->write_png && !out->sink;
+    if (to_dir) st = vbi_make_dirs(out->dir, err, errsz);
+    if (!st && to_dir) st = remove_frames(out->dir, err, errsz);
     if (st) return st;
     video vid;
     memset(&vid, 0, sizeof vid);
@@ -288,6 +332,11 @@ vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
     char verr[VBI_ERRMSG_SIZE];
     vbi_status vst = video_close(&vid, st == VBI_OK, verr, sizeof verr);
     if (!st && vst) st = vbi_fail(err, errsz, vst, "%s", verr);
+    if (st && to_dir) {
+        /* the old frames went before this run began: what is left is this run's */
+        char rerr[VBI_ERRMSG_SIZE];
+        (void)remove_frames(out->dir, rerr, sizeof rerr);
+    }
     stats->total = now_seconds() - start;
     return st;
 }

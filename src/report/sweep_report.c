@@ -8,6 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include <cjson/cJSON.h>
+
 #include "report/report_internal.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/io.h"
@@ -39,11 +41,34 @@ static bool file_exists(const char *dir, const char *name)
     return stat(path, &sb) == 0;
 }
 
+/* True if dir/summary.json is a sweep's: a JSON object with "sweep_hash"
+ * (a `vbi run` folder has a summary.json too, without it). */
+static bool has_sweep_summary(const char *dir)
+{
+    char path[VBI_PATH_SIZE + 64];
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    FILE *f = fopen(path, "rb");
+    if (!f) return false;
+    enum { MAX_SUMMARY = 1 << 20 }; /* a sweep's summary is a few kB */
+    char *text = malloc(MAX_SUMMARY + 1);
+    size_t n = text ? fread(text, 1, MAX_SUMMARY + 1, f) : 0;
+    fclose(f);
+    bool found = false;
+    if (text && n <= MAX_SUMMARY) {
+        text[n] = '\0';
+        cJSON *root = cJSON_Parse(text);
+        found = cJSON_IsObject(root) && cJSON_GetObjectItemCaseSensitive(root, "sweep_hash") != NULL;
+        cJSON_Delete(root);
+    }
+    free(text);
+    return found;
+}
+
 bool report_is_sweep_dir(const char *path)
 {
     struct stat sb;
     if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode)) return false;
-    return file_exists(path, "sweep.csv") || file_exists(path, "summary.json") || file_exists(path, "sweep.journal");
+    return file_exists(path, "sweep.csv") || file_exists(path, "sweep.journal") || has_sweep_summary(path);
 }
 
 bool report_is_sweep_case(const char *path)

@@ -83,9 +83,15 @@ static vbi_status parse_list(vbi_sweep_axis *ax, const char *text, char *err, si
     for (const char *p = text;;) {
         const char *comma = strchr(p, ',');
         size_t n = comma ? (size_t)(comma - p) : strlen(p);
-        char item[512];
-        if (!trimmed(p, n, item, sizeof item))
-            return vbi_fail(err, errsz, VBI_ERR_INPUT, "list value too long");
+        /* every value is handled downstream in a VBI_SWEEP_VALUE_SIZE buffer:
+         * reject a longer one rather than run it truncated */
+        char item[VBI_SWEEP_VALUE_SIZE];
+        if (!trimmed(p, n, item, sizeof item)) {
+            while (n > 0 && isspace((unsigned char)*p)) { p++; n--; }
+            return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                            "list value '%.20s...' is longer than %d characters", p,
+                            VBI_SWEEP_VALUE_SIZE - 1);
+        }
         if (item[0] == '\0')
             return vbi_fail(err, errsz, VBI_ERR_INPUT, "empty value in list '%s'", text);
         size_t len = strlen(item) + 1;
@@ -236,7 +242,7 @@ static vbi_status check_values(const vbi_sweep *s, const char *path, char *err, 
         const vbi_sweep_axis *ax = &s->axes[a];
         *scratch = s->base;
         for (long k = 0; k < ax->count && st == VBI_OK; k = next_checked(ax, k)) {
-            char value[128], assign[256], msg[VBI_ERRMSG_SIZE];
+            char value[VBI_SWEEP_VALUE_SIZE], assign[VBI_SWEEP_KEY_SIZE + VBI_SWEEP_VALUE_SIZE + 8], msg[VBI_ERRMSG_SIZE];
             vbi_sweep_axis_value(ax, k, value, sizeof value);
             snprintf(assign, sizeof assign, "%s=%s", ax->key, value);
             st = vbi_case_set(scratch, assign, msg, sizeof msg);
@@ -352,7 +358,7 @@ vbi_status vbi_sweep_run_case(const vbi_sweep *s, long run, vbi_case *c, char *e
     vbi_sweep_run_indices(s, run, idx);
     *c = s->base;
     for (int a = 0; a < s->n_axes; a++) {
-        char value[128], assign[256];
+        char value[VBI_SWEEP_VALUE_SIZE], assign[VBI_SWEEP_KEY_SIZE + VBI_SWEEP_VALUE_SIZE + 8];
         vbi_sweep_axis_value(&s->axes[a], idx[a], value, sizeof value);
         snprintf(assign, sizeof assign, "%s=%s", s->axes[a].key, value);
         vbi_status st = vbi_case_set(c, assign, err, errsz);

@@ -182,6 +182,13 @@ vbi_status vbi_sweep_grid_load(vbi_sweep_grid *g, const char *csv_path, const ch
     if (st == VBI_OK) st = first_pass(f, csv_path, &c, &xs, &ys, &g->rows, err, errsz);
     if (st == VBI_OK && xs.n == 0)
         st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s' has no rows", csv_path);
+    /* a sweep is a product: its rows cover every (x, y) cell at least once, so a
+     * file with more cells than rows is no grid (and would ask for cells^2 memory) */
+    if (st == VBI_OK && (double)xs.n * (double)(ys.n > 0 ? ys.n : 1) > (double)g->rows)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT,
+                      "'%s': sweep.csv is not a grid over %s and %s: %ld x %ld cells for %ld rows",
+                      csv_path, g->key_x, g->key_y[0] ? g->key_y : "(no second key)", (long)xs.n,
+                      (long)(ys.n > 0 ? ys.n : 1), g->rows);
     if (st == VBI_OK) {
         g->nx = xs.n;
         g->ny = ys.n;

@@ -87,7 +87,7 @@ static void format_row(const vbi_sweep *s, long run, const vbi_run_result *r, vb
     vbi_sweep_run_indices(s, run, idx);
     size_t n = (size_t)snprintf(row, sz, "%ld", run);
     for (int a = 0; a < s->n_axes; a++) {
-        char value[128];
+        char value[VBI_SWEEP_VALUE_SIZE];
         vbi_sweep_axis_value(&s->axes[a], idx[a], value, sizeof value);
         n += (size_t)snprintf(row + n, sz - n, ",%s", value);
     }

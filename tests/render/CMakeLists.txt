@@ -21,7 +21,7 @@ foreach(backend osmesa egl)
     set_tests_properties(render_pixels_${backend}_${aa} PROPERTIES ENVIRONMENT "${VBI_GL_TEST_ENV}")
   endforeach()
 endforeach()
-foreach(mode bad_settings frame_count deterministic backends video)
+foreach(mode bad_settings frame_count rerender deterministic backends video)
   add_test(NAME render_cli_${mode}
            COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DIMGCMP=$<TARGET_FILE:render_imgcmp>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} -DMODE=${mode}
@@ -29,6 +29,6 @@ foreach(mode bad_settings frame_count deterministic backends video)
   set_tests_properties(render_cli_${mode} PROPERTIES ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
 foreach(t png plot_ticks track_frames pixels_osmesa_analytic pixels_osmesa_msaa pixels_egl_analytic
-          pixels_egl_msaa cli_bad_settings cli_frame_count cli_deterministic cli_backends cli_video)
+          pixels_egl_msaa cli_bad_settings cli_frame_count cli_rerender cli_deterministic cli_backends cli_video)
   set_tests_properties(render_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS render)
 endforeach()

@@ -59,6 +59,21 @@ if(EXISTS ${OUT}/m/figures/one_key-daf-map.png OR EXISTS ${OUT}/m/sweeps OR EXIS
   message(FATAL_ERROR "the folder's report has a map of one key or leftovers of its sweeps")
 endif()
 
+# a folder of a case file and a `vbi run` output folder (summary.json without sweep_hash):
+# the run folder is no sweep, the report is the case's
+file(MAKE_DIRECTORY ${OUT}/with_run)
+file(WRITE ${OUT}/with_run/fast.ini "[motion]\nv0 = 30\n")
+run_ok(${VBI} run ${OUT}/with_run/fast.ini -o ${OUT}/with_run/fast_out --quiet)
+if(NOT EXISTS ${OUT}/with_run/fast_out/summary.json)
+  message(FATAL_ERROR "vbi run wrote no summary.json")
+endif()
+run_ok(${VBI} report ${OUT}/with_run -o ${OUT}/wr --quiet)
+file(READ ${OUT}/wr/report.html html)
+string(FIND "${html}" "id=\"sweeps\"" at)
+if(NOT at LESS 0)
+  message(FATAL_ERROR "the vbi run folder was reported as a sweep")
+endif()
+
 # bad sweep folders: exit 1, a clear message, no report left
 function(expect_failure input out)  # ARGN: strings the message must hold
   execute_process(COMMAND ${VBI} report ${input} -o ${out}
@@ -96,3 +111,14 @@ expect_failure(${OUT}/bad/text ${OUT}/x4 "text/sweep.csv" "line 2" "fast")
 file(MAKE_DIRECTORY ${OUT}/bad/folder)
 file(COPY ${OUT}/tiny ${OUT}/bad/truncated DESTINATION ${OUT}/bad/folder)
 expect_failure(${OUT}/bad/folder ${OUT}/x5 "truncated/sweep.csv")
+# distinct values in every row: 50 x 50 cells for 50 rows is no grid, refused before allocating
+file(MAKE_DIRECTORY ${OUT}/bad/scatter)
+set(csv "run,motion.v0,motion.a,daf,status\n")
+foreach(i RANGE 0 49)
+  math(EXPR v "10 + ${i}")
+  math(EXPR a "${i} - 25")
+  string(APPEND csv "${i},${v},${a}.5,1.1,ok\n")
+endforeach()
+file(WRITE ${OUT}/bad/scatter/sweep.csv "${csv}")
+expect_failure(${OUT}/bad/scatter ${OUT}/x6 "scatter/sweep.csv"
+               "sweep.csv is not a grid over motion.v0 and motion.a: 50 x 50 cells for 50 rows")

@@ -78,6 +78,18 @@ static void test_lists(void)
     CHECK(strcmp(v, "6") == 0, "list value 2 is '%s'", v);
     CHECK(vbi_sweep_axis_parse(&ax, "motion.a", "1,,2", 3, err, sizeof err) == VBI_ERR_INPUT,
           "an empty list item is accepted");
+    /* the longest item that fits VBI_SWEEP_VALUE_SIZE is kept whole; one more is refused */
+    char list[2 * VBI_SWEEP_VALUE_SIZE], whole[VBI_SWEEP_VALUE_SIZE];
+    snprintf(list, sizeof list, "1, %0*d ", VBI_SWEEP_VALUE_SIZE - 1, 25);
+    CHECK(vbi_sweep_axis_parse(&ax, "motion.v0", list, 3, err, sizeof err) == VBI_OK,
+          "a %d-character item is refused: %s", VBI_SWEEP_VALUE_SIZE - 1, err);
+    vbi_sweep_axis_value(&ax, 1, whole, sizeof whole);
+    CHECK(strlen(whole) == VBI_SWEEP_VALUE_SIZE - 1 && strtod(whole, NULL) == 25,
+          "the longest item is kept whole: '%s'", whole);
+    snprintf(list, sizeof list, "1, %0*d", VBI_SWEEP_VALUE_SIZE, 25);
+    CHECK(vbi_sweep_axis_parse(&ax, "motion.v0", list, 3, err, sizeof err) == VBI_ERR_INPUT &&
+              strstr(err, "longer than"),
+          "a %d-character item is accepted (it would be truncated): %s", VBI_SWEEP_VALUE_SIZE, err);
 }
 
 static const char *write_file(const char *path, const char *text)
@@ -148,6 +160,13 @@ static void test_load(void)
              (const char *[]){":3:", "motion.a", "more than 10000000 runs", NULL});
     load_bad("[sweep]\nmotion.v0 = 1, 2\nmotion.v0 = 3\n", (const char *[]){":3:", "twice", NULL});
     load_bad("[motion]\nv0 = 3\n", (const char *[]){"no [sweep]", NULL});
+    {
+        /* a list value longer than the value buffer downstream is refused, not truncated
+         * (126 zeros and 25 used to run as v0 = 2) */
+        char ini[512];
+        snprintf(ini, sizeof ini, "[sweep]\nmotion.v0 = 10, %0*d\n", VBI_SWEEP_VALUE_SIZE, 25);
+        load_bad(ini, (const char *[]){"FILE", ":2:", "motion.v0", "longer than", NULL});
+    }
 }
 
 static void test_grid(void)
@@ -188,6 +207,22 @@ static void test_grid(void)
     CHECK(vbi_sweep_grid_load(&g, path, NULL, NULL, err, sizeof err) == VBI_OK && g.nx == 2 &&
           g.ny == 1 && g.key_y[0] == '\0' && g.worst_ix == 1, "one key: a 2 x 1 grid (%s)", err);
     vbi_sweep_grid_free(&g);
+    /* distinct v0 and a in every row: 50 x 50 cells for 50 rows is no grid, refused
+     * before allocating (12,000 such rows would ask for 144 M cells) */
+    {
+        char *csv = malloc(8192);
+        size_t n = (size_t)snprintf(csv, 8192, "run,motion.v0,motion.a,daf,status\n");
+        for (int i = 0; i < 50; i++)
+            n += (size_t)snprintf(csv + n, 8192 - n, "%d,%d,%d.5,1.1,ok\n", i, 10 + i, i - 25);
+        write_file(path, csv);
+        free(csv);
+        err[0] = '\0';
+        CHECK(vbi_sweep_grid_load(&g, path, NULL, NULL, err, sizeof err) == VBI_ERR_INPUT &&
+                  strstr(err, path) &&
+                  strstr(err, "sweep.csv is not a grid over motion.v0 and motion.a: 50 x 50 cells for 50 rows"),
+              "all-distinct rows: refused as no grid: %s", err);
+        vbi_sweep_grid_free(&g);
+    }
     write_file(path, "run,motion.v0,w_mid_max,status\n0,10,1.1,ok\n");
     CHECK(vbi_sweep_grid_load(&g, path, NULL, NULL, err, sizeof err) == VBI_ERR_INPUT,
           "no daf column: refused");
