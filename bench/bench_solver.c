@@ -9,17 +9,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "vbi/clock.h"
 #include "vbi/case.h"
 #include "vbi/io.h"
 #include "vbi/output.h"
 #include "vbi/solver.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int compare(const void *a, const void *b)
 {
@@ -57,9 +51,9 @@ static void measure(const char *label, const char *const *sets, const char *dir,
     double *t = malloc(sizeof(double) * (size_t)repeats);
     vbi_run_result r;
     for (int i = 0; i < repeats; i++) {
-        double t0 = now();
+        double t0 = vbi_wall_seconds();
         if (crossing(sets, dir, &r)) exit(1);
-        t[i] = now() - t0;
+        t[i] = vbi_wall_seconds() - t0;
     }
     qsort(t, (size_t)repeats, sizeof t[0], compare);
     printf("%-44s median %8.3f ms  min %8.3f ms  (%d runs; %ld steps, %ld rhs evals)\n", label,

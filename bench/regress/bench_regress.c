@@ -9,14 +9,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "vbi/clock.h"
 #include "vbi/image.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static int compare_doubles(const void *a, const void *b)
 {
@@ -56,12 +50,12 @@ static void time_it(const char *what, const vbi_image *a, const vbi_image *b, bo
     char err[VBI_ERRMSG_SIZE];
     for (int i = 0; i < RUNS; i++) {
         vbi_image d;
-        double t0 = now();
+        double t0 = vbi_wall_seconds();
         if (vbi_imgdiff(a, b, &o, &r, with_diff ? &d : NULL, err, sizeof err)) {
             fprintf(stderr, "bench_regress: %s\n", err);
             exit(1);
         }
-        t[i] = now() - t0;
+        t[i] = vbi_wall_seconds() - t0;
         if (with_diff) vbi_image_free(&d);
     }
     qsort(t, RUNS, sizeof t[0], compare_doubles);

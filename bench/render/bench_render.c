@@ -10,16 +10,10 @@
 #include <string.h>
 #include <time.h>
 
+#include "vbi/clock.h"
 #include "vbi/case.h"
 #include "vbi/render.h"
 #include "vbi/solver.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int main(int argc, char **argv)
 {
@@ -48,7 +42,7 @@ int main(int argc, char **argv)
     vbi_renderer *r = NULL;
     vbi_run_result res;
     vbi_render_stats st = {0};
-    double t0 = now();
+    double t0 = vbi_wall_seconds();
     vbi_status s = vbi_case_validate(&c, err, sizeof err);
     if (!s) s = vbi_model_init(&m, &c, err, sizeof err);
     if (!s) s = vbi_render_track_create(&m, &c.render, &tr, err, sizeof err);
@@ -56,11 +50,11 @@ int main(int argc, char **argv)
     if (!s) vbi_render_track_samplers(tr, samplers);
     if (!s) s = vbi_simulate_case(&c, &m, samplers, 2, &res, err, sizeof err);
     if (!s) s = vbi_render_track_finish(tr, err, sizeof err);
-    double t1 = now();
+    double t1 = vbi_wall_seconds();
     if (!s) s = vbi_renderer_create(&c.render, &m, c.title, &r, err, sizeof err);
-    double t2 = now();
+    double t2 = vbi_wall_seconds();
     if (!s) s = vbi_render_frames(r, tr, &out, &st, err, sizeof err);
-    double t3 = now();
+    double t3 = vbi_wall_seconds();
     if (s) { fprintf(stderr, "bench_render: %s\n", err); return 1; }
     double total = t3 - t0;
     printf("bench_render: %ld frames %dx%d, backend %s, antialias %s, png %s\n", st.frames,

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "vbi/clock.h"
 #include "vbi/sweep.h"
 
 static const char usage[] =
@@ -92,17 +93,10 @@ typedef struct progress {
     bool shown;
 } progress;
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void show_progress(void *user, long done, long total, long computed, double elapsed)
 {
     progress *p = user;
-    double t = now();
+    double t = vbi_wall_seconds();
     if (done < total && t - p->last < 0.2) return;
     p->last = t;
     p->shown = true;

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "render/renderer.h"
+#include "vbi/clock.h"
 #include "vbi/image.h"
 #include "vbi/io.h"
 
@@ -41,13 +42,6 @@ typedef struct pool {
     double encode_seconds;
 } pool;
 
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static vbi_status encode(pool *p, const slot *s, char *err, size_t errsz)
 {
     if (p->sink) return p->sink(p->sink_user, s->frame, s->pixels, p->width, p->height, err, errsz);
@@ -72,9 +66,9 @@ static void *worker(void *arg)
         bool failed = p->status != VBI_OK; /* read under the lock: workers write it */
         pthread_mutex_unlock(&p->lock);
         char err[VBI_ERRMSG_SIZE];
-        double t0 = now_seconds();
+        double t0 = vbi_wall_seconds();
         vbi_status st = failed ? VBI_OK : encode(p, &p->slots[i], err, sizeof err);
-        double dt = now_seconds() - t0;
+        double dt = vbi_wall_seconds() - t0;
         pthread_mutex_lock(&p->lock);
         p->encode_seconds += dt;
         if (st && !p->status) {
@@ -279,19 +273,19 @@ static vbi_status render_all(vbi_renderer *r, const vbi_render_track *tr, const 
     long n = vbi_render_track_frames(tr);
     size_t bytes = (size_t)r->rs.width * (size_t)r->rs.height * 4;
     for (long i = 0; i < n; i++) {
-        double t0 = now_seconds();
+        double t0 = vbi_wall_seconds();
         bool encode_it = out->write_png || out->sink;
         int s = encode_it ? free_slot(p) : 0;
-        double t1 = now_seconds();
+        double t1 = vbi_wall_seconds();
         vbi_status st = pool_failure(p, err, errsz);
         if (st) return st;
-        double t2 = now_seconds();
+        double t2 = vbi_wall_seconds();
         st = renderer_draw_prepared(r, tr, vbi_render_track_frame(tr, i), p->slots[s].pixels, err, errsz);
-        double t3 = now_seconds();
+        double t3 = vbi_wall_seconds();
         if (st) return st;
         if (vid->pipe && fwrite(p->slots[s].pixels, 1, bytes, vid->pipe) != bytes)
             return vbi_fail(err, errsz, VBI_ERR_IO, "writing frames to ffmpeg failed");
-        double t4 = now_seconds();
+        double t4 = vbi_wall_seconds();
         if (encode_it) submit(p, s, i);
         stats->wait += t1 - t0;
         stats->draw += t3 - t2;
@@ -308,7 +302,7 @@ vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
     vbi_render_stats local;
     if (!stats) stats = &local;
     memset(stats, 0, sizeof *stats);
-    double start = now_seconds();
+    double start = vbi_wall_seconds();
     vbi_status st = VBI_OK;
     bool to_dir = out->write_png && !out->sink;
     if (to_dir) st = vbi_make_dirs(out->dir, err, errsz);
@@ -337,7 +331,7 @@ vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
         char rerr[VBI_ERRMSG_SIZE];
         (void)remove_frames(out->dir, rerr, sizeof rerr);
     }
-    stats->total = now_seconds() - start;
+    stats->total = vbi_wall_seconds() - start;
     return st;
 }
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "report/report_internal.h"
+#include "vbi/clock.h"
 #include "vbi/io.h"
 
 #define BUILD_DIR_NAME ".vbi-report.partial"
@@ -20,13 +21,6 @@
 vbi_report_options vbi_report_defaults(void)
 {
     return (vbi_report_options){.threads = 0, .max_bytes = 25u * 1000u * 1000u, .command = NULL};
-}
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* ---- inputs -------------------------------------------------------------- */
@@ -449,20 +443,20 @@ static int claim_points(const report_work *w)
 static vbi_status build(report_work *w, const char *input, const char *build_dir, const vbi_report_options *o,
                         vbi_report_stats *stats, char *err, size_t errsz)
 {
-    double t0 = now_seconds();
+    double t0 = vbi_wall_seconds();
     vbi_status st = w->n > 0 ? vbi_study_run_all(w->studies, w->n, o->threads, err, errsz) : VBI_OK;
     for (int i = 0; i < w->n_sweeps && !st; i++) {
         st = report_sweep_run(&w->sweeps[i], build_dir, o->threads, err, errsz);
         stats->runs += (int)w->sweeps[i].rows;
     }
-    double t1 = now_seconds();
+    double t1 = vbi_wall_seconds();
     stats->seconds_simulate = t1 - t0;
     if (!st) st = write_data(w, build_dir, err, errsz);
     if (!st) st = draw_figures(w->studies, w->n, w->sweeps, w->n_sweeps, build_dir, w->figures, stats, err, errsz);
-    double t2 = now_seconds();
+    double t2 = vbi_wall_seconds();
     stats->seconds_figures = t2 - t1;
     if (!st) st = make_animations(w, o, stats, err, errsz);
-    stats->seconds_animation = now_seconds() - t2;
+    stats->seconds_animation = vbi_wall_seconds() - t2;
     if (st) return st;
     report_doc d = {.input = input, .command = o->command, .build_dir = build_dir, .studies = w->studies,
                     .n_studies = w->n, .figures = w->figures, .animations = w->animations,
@@ -479,7 +473,7 @@ static vbi_status build(report_work *w, const char *input, const char *build_dir
 vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_report_options *o,
                             vbi_report_stats *stats, char *err, size_t errsz)
 {
-    double start = now_seconds();
+    double start = vbi_wall_seconds();
     vbi_report_options defaults = vbi_report_defaults();
     if (!o) o = &defaults;
     vbi_report_stats local;
@@ -506,6 +500,6 @@ vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_re
     if (have_build) remove_tree(build_dir);
     if (st && !out_existed) rmdir(out_dir); /* only if empty: nothing of ours is left */
     work_free(&w);
-    stats->seconds_total = now_seconds() - start;
+    stats->seconds_total = vbi_wall_seconds() - start;
     return st;
 }

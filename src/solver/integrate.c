@@ -11,6 +11,7 @@
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 
+#include "vbi/clock.h"
 #include "solver/fast_vector.h"
 #include "solver/run_data.h"
 
@@ -214,13 +215,6 @@ static vbi_status integrate_segment(run_data *run, const vbi_solver_settings *se
     return VBI_OK;
 }
 
-static double seconds_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static vbi_status prepare(run_data *run, const vbi_model *m, vbi_method method,
                           const vbi_sampler *samplers, int n_samplers, vbi_run_result *result,
                           char *err, size_t errsz)
@@ -292,7 +286,7 @@ vbi_status vbi_simulate(const vbi_model *m, const vbi_solver_settings *settings,
                         const vbi_sampler *samplers, int n_samplers, vbi_run_result *result,
                         char *err, size_t errsz)
 {
-    double wall_start = seconds_now();
+    double wall_start = vbi_wall_seconds();
     run_data run;
     vbi_status st = prepare(&run, m, settings->method, samplers, n_samplers, result, err, errsz);
 
@@ -322,7 +316,7 @@ vbi_status vbi_simulate(const vbi_model *m, const vbi_solver_settings *settings,
         collect_statistics(&run);
     }
     release(&run);
-    result->wall_time = seconds_now() - wall_start;
+    result->wall_time = vbi_wall_seconds() - wall_start;
     return st;
 }
 

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "sweep/sweep_internal.h"
+#include "vbi/clock.h"
 #include "vbi/io.h"
 
 typedef struct shard_in {
@@ -116,8 +117,7 @@ vbi_status sweep_merge_timed(const char *const *dirs, int n, const char *out_dir
     memset(stats, 0, sizeof *stats);
     stats->first_failed = -1;
     if (n < 1) return vbi_fail(err, errsz, VBI_ERR_INPUT, "no shard directories given");
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    double t0 = vbi_wall_seconds();
     shard_in *sh = calloc((size_t)n, sizeof *sh);
     if (!sh) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
     char header[SWEEP_HEADER_SIZE] = "", csv[1024], summary[1024];
@@ -158,8 +158,7 @@ vbi_status sweep_merge_timed(const char *const *dirs, int n, const char *out_dir
         stats->computed = (long)computed;
         stats->complete = st == VBI_OK;
     }
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    stats->wall_time = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    stats->wall_time = vbi_wall_seconds() - t0;
     free(sh);
     return st;
 }

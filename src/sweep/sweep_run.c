@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "sweep/sweep_internal.h"
+#include "vbi/clock.h"
 #include "vbi/io.h"
 #include "vbi/output.h"
 #include "vbi/solver.h"
@@ -46,13 +47,6 @@ typedef struct pool {
     vbi_status status;
     char err[VBI_ERRMSG_SIZE];
 } pool;
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void append_number(char *row, size_t *n, size_t sz, double v)
 {
@@ -158,7 +152,7 @@ static void flush_ready(pool *p)
     if (fflush(p->journal) != 0) fail_locked(p, VBI_ERR_IO, "cannot flush the sweep journal");
     if (p->o->progress)
         p->o->progress(p->o->progress_user, p->tr.rows, p->shard_runs, p->computed,
-                       now() - p->t0);
+                       vbi_wall_seconds() - p->t0);
     pthread_cond_broadcast(&p->cv);
 }
 
@@ -390,7 +384,7 @@ vbi_status vbi_sweep_execute(const vbi_sweep *s, const char *out_dir, const vbi_
     sweep_header(s, header, sizeof header);
     sweep_meta_line(s->hash, s->runs, index, count, meta, sizeof meta);
     *p = (pool){.s = s, .o = o, .shard_index = index, .shard_count = count,
-                .shard_runs = stats->shard_runs, .t0 = now()};
+                .shard_runs = stats->shard_runs, .t0 = vbi_wall_seconds()};
     sweep_tracker_init(&p->tr, header);
     bool finished = false;
     vbi_status st = make_paths(&ps, out_dir, o->keep_histories, err, errsz);
@@ -419,7 +413,7 @@ vbi_status vbi_sweep_execute(const vbi_sweep *s, const char *out_dir, const vbi_
         sweep_summary sm = {.hash = s->hash, .case_path = s->base.source, .title = s->base.title,
                             .runs = s->runs, .shard_runs = p->shard_runs, .shard_index = index,
                             .shard_count = count, .threads = threads, .ranks = 1,
-                            .computed = p->computed, .wall_time = now() - p->t0,
+                            .computed = p->computed, .wall_time = vbi_wall_seconds() - p->t0,
                             .complete = true};
         /* sweep.csv, then the summary that vouches for it, then the journal goes */
         if (all && p->tr.first_failed >= 0) {
@@ -433,7 +427,7 @@ vbi_status vbi_sweep_execute(const vbi_sweep *s, const char *out_dir, const vbi_
         stats->complete = all && st == VBI_OK;
     }
     sweep_stats_from(stats, &p->tr);
-    stats->wall_time = now() - p->t0;
+    stats->wall_time = vbi_wall_seconds() - p->t0;
     stats->rate = stats->wall_time > 0 ? (double)stats->computed / stats->wall_time : 0.0;
     free(p);
     return st;
