@@ -62,6 +62,13 @@ expect 1 "section.key=value" -- $good --set motion
 expect 1 "before the span" -- $good --set motion.front_start=-100 --set motion.v0=5 --set motion.a=-1
 expect 1 "beyond the span" -- $good --set motion.front_start=200
 expect 2 "solver failed" "max_steps" -- $good --set solver.max_steps=10
+expect 1 "motion.points" "profile" -- $good --set motion.points=0:10
+expect 1 "motion.points" "t = 0" -- $good --set motion.profile=time_acceleration --set motion.points=1:-4
+expect 1 "motion.points" "increase" -- $good --set motion.profile=position_speed --set motion.points=10:5,5:3
+expect 1 "motion.points" ">= 0" -- $good --set motion.profile=position_speed --set motion.points=0:10,50:-1
+expect 1 "motion.points" "':'" -- $good --set motion.profile=position_speed --set motion.points=0-10
+expect 1 "motion.a" "not used" -- $good --set motion.profile=position_speed --set motion.points=0:10 --set motion.a=2
+expect 1 "motion.points" "needs a table" -- $good --set motion.profile=time_acceleration
 
 # a failing run into a folder of an earlier good run leaves none of its files
 "$vbi" run $good -o "$work/again" -q

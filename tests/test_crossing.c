@@ -103,6 +103,51 @@ static void braking_to_a_stop_on_the_span(void)
     free(rec);
 }
 
+/* Speed profiles: a table that describes uniform braking gives the uniform
+ * run; a time table stops, waits and drives on, with its events. */
+static void speed_profiles(void)
+{
+    const char *uniform[] = {"motion.v0=20", "motion.a=-6", NULL};
+    const char *by_time[] = {"motion.v0=20", "motion.profile=time_acceleration",
+                             "motion.points=0:-6", NULL};
+    const char *uniform4[] = {"motion.v0=20", "motion.a=-4", NULL};
+    const char *by_position[] = {"motion.profile=position_speed", "motion.points=0:20, 50:0", NULL};
+    vbi_model m;
+    vbi_run_result a = run_case(uniform, NULL, 0.005, &m);
+    vbi_run_result b = run_case(by_time, NULL, 0.005, &m);
+    CHECK(a.w_mid_max == b.w_mid_max && a.t_stop == b.t_stop && a.steps == b.steps,
+          "time table 0:-6 differs from uniform a = -6: %.15g vs %.15g", b.w_mid_max, a.w_mid_max);
+    vbi_run_result c = run_case(uniform4, NULL, 0.005, &m);
+    vbi_run_result d = run_case(by_position, NULL, 0.005, &m);
+    CHECK_CLOSE(d.w_mid_max, c.w_mid_max, 1e-12, "position table 0:20, 50:0 against a = -4");
+    CHECK_CLOSE(d.t_stop, 5.0, 1e-14, "position table stops at 2 dx / v");
+
+    const char *stop_and_go[] = {"motion.v0=20", "motion.profile=time_acceleration",
+                                 "motion.points=0:-4, 10:2", NULL};
+    recorded *rec = calloc(1, sizeof *rec);
+    vbi_run_result r = run_case(stop_and_go, rec, 0.005, &m);
+    bool events = false, five = false, ten = false;
+    for (int i = 0; i < m.n_events; i++) {
+        five |= fabs(m.event_time[i] - 5.0) < 1e-12;
+        ten |= fabs(m.event_time[i] - 10.0) < 1e-12;
+    }
+    events = five && ten;
+    CHECK(events, "events at the stop (5 s) and the restart (10 s)");
+    CHECK(!isfinite(r.t_stop) || isnan(r.t_stop), "drives on: no final stop");
+    CHECK_CLOSE(r.t_end, 10.0 + sqrt(100.0 + 3.624 - 50.0), 1e-12, "rear exit after the restart");
+    bool kinematics_ok = true;
+    for (int i = 0; i < rec->n; i++) {
+        double t = rec->t[i], x, v, acc;
+        if (t < 5.0) { x = 20.0 * t - 2.0 * t * t; v = 20.0 - 4.0 * t; acc = -4.0; }
+        else if (t < 10.0) { x = 50.0; v = 0.0; acc = 0.0; }
+        else { x = 50.0 + (t - 10.0) * (t - 10.0); v = 2.0 * (t - 10.0); acc = 2.0; }
+        if (fabs(rec->x_front[i] - x) > 1e-10 || fabs(rec->v[i] - v) > 1e-12 || rec->a[i] != acc)
+            kinematics_ok = false;
+    }
+    CHECK(kinematics_ok, "stop-and-go kinematics: brake to 50 m, wait, accelerate at 2 m/s^2");
+    free(rec);
+}
+
 static void erk_and_bdf_agree(void)
 {
     const char *erk[] = {"solver.method=erk", NULL};
@@ -158,6 +203,7 @@ int main(void)
     parked_vehicle_settles();
     braking_to_a_stop_on_the_span();
     erk_and_bdf_agree();
+    speed_profiles();
     erk_tables_agree();
     peak_is_refined_between_samples();
     deterministic();

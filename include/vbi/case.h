@@ -50,11 +50,24 @@ typedef struct vbi_vehicle {
     double rear_suspension_damping, front_suspension_damping;     /* N s/m */
 } vbi_vehicle;
 
+#define VBI_MAX_PROFILE_POINTS 32
+
+/* How the speed changes: uniformly (v0, a), or by a table of points with
+ * constant acceleration between them. */
+typedef enum vbi_speed_profile {
+    VBI_PROFILE_UNIFORM = 0,
+    VBI_PROFILE_POSITION_SPEED = 1,   /* (x of the front axle, speed) points */
+    VBI_PROFILE_TIME_ACCELERATION = 2 /* (time, acceleration from then on) points */
+} vbi_speed_profile;
+
 typedef struct vbi_motion {
     double v0;          /* speed at t = 0, m/s */
     double a;           /* uniform acceleration, m/s^2 (negative: braking) */
     double front_start; /* x of the front axle at t = 0, m */
     double t_end;       /* s; NAN means the default end of MODEL.md */
+    vbi_speed_profile profile;
+    int n_points;       /* motion.points as pairs "first:second" */
+    double point_first[VBI_MAX_PROFILE_POINTS], point_second[VBI_MAX_PROFILE_POINTS];
 } vbi_motion;
 
 typedef struct vbi_physics {

@@ -20,8 +20,18 @@
 enum { VBI_REAR = 0, VBI_FRONT = 1, VBI_AXLES = 2 };
 enum { VBI_VEHICLE_DOFS = 4 };
 
-/* At most the entries and exits of two axles and one stop. */
-#define VBI_MAX_EVENTS 5
+/* Phases of constant acceleration: two per profile point (a stop may split
+ * one) and a lead-in. */
+#define VBI_MAX_PHASES (2 * VBI_MAX_PROFILE_POINTS + 4)
+
+/* The entries and exits of two axles and the start of every phase. */
+#define VBI_MAX_EVENTS (VBI_MAX_PHASES + 4)
+
+/* From t0 on, until the next phase: front axle at x0 + v0 tau + a tau^2/2,
+ * tau = t - t0. A stopped phase has v0 = a = 0. */
+typedef struct vbi_motion_phase {
+    double t0, x0, v0, a;
+} vbi_motion_phase;
 
 typedef struct vbi_model {
     /* bridge */
@@ -40,9 +50,11 @@ typedef struct vbi_model {
     double static_load[VBI_AXLES]; /* W_i, N */
     double spacing_sin, spacing_cos; /* sin and cos of pi lambda / L (mode shapes at the rear) */
 
-    /* motion */
-    double v0, a, front_start;
-    double t_stop; /* INFINITY if the vehicle never stops */
+    /* motion: phases of constant acceleration from t = 0 */
+    double v0, a, front_start; /* of the first phase */
+    int n_phases;
+    vbi_motion_phase phase[VBI_MAX_PHASES];
+    double t_stop; /* when it stops for good; INFINITY if it never does */
     double t_end;
 
     /* physics */
@@ -73,6 +85,7 @@ typedef struct vbi_segment {
     double t0, t1;
     bool on_bridge[VBI_AXLES];
     bool moving;
+    int phase; /* the motion phase of the whole segment */
 } vbi_segment;
 
 /* Derives the model from a validated case. Fails (VBI_ERR_INPUT) when the

@@ -18,6 +18,7 @@ static const char *const erk_table_names[] = {"auto", "dormand_prince", "zonneve
 static const char *const backend_names[] = {"auto", "osmesa", "egl", NULL};
 static const char *const antialias_names[] = {"analytic", "msaa", NULL};
 static const char *const axis_names[] = {"time", "front_position", NULL};
+static const char *const profile_names[] = {"uniform", "position_speed", "time_acceleration", NULL};
 
 #define POS RANGE_LO_OPEN, 0, 0       /* > 0 */
 #define NONNEG RANGE_LO, 0, 0         /* >= 0 */
@@ -71,6 +72,10 @@ static const key_def key_table[] = {
      "uniform acceleration (negative: braking, the vehicle stops at -v0/a)"},
     {"motion", "front_start", KEY_DOUBLE, OFF(motion.front_start), NULL, ANY, "m",
      "x of the front axle at t = 0"},
+    {"motion", "profile", KEY_ENUM, OFF(motion.profile), profile_names, ANY, "",
+     "uniform (v0, a), position_speed or time_acceleration (a table in motion.points)"},
+    {"motion", "points", KEY_PAIRS, OFF(motion.point_first), NULL, ANY, "",
+     "the table: x:v pairs (m, m/s) or t:a pairs (s, m/s^2), comma-separated, ascending"},
     {"motion", "t_end", KEY_AUTO_DOUBLE, OFF(motion.t_end), NULL, POS, "s",
      "end of the run (auto: rear axle exit, or 3 periods after a stop on the span)"},
 
@@ -233,6 +238,7 @@ static const char *expected_text(const key_def *k, char *buf, size_t bufsz)
     case KEY_LONG: return "an integer";
     case KEY_BOOL: return "true or false";
     case KEY_LIST: return "comma-separated numbers";
+    case KEY_PAIRS: return "comma-separated first:second pairs of numbers";
     case KEY_STRING: return "text";
     case KEY_ENUM: {
         size_t used = 0;
@@ -291,6 +297,31 @@ static int parse_value(vbi_case *c, const key_def *k, const char *text, const ch
         size_t n = strlen(text), size = string_capacity(k);
         if (n >= size) { *why = "too long"; return -1; }
         memcpy(field, text, n + 1);
+        return 0;
+    }
+    case KEY_PAIRS: {
+        /* only motion.points holds pairs */
+        vbi_motion *mo = &c->motion;
+        int n = 0;
+        const char *p = text;
+        while (*p) {
+            char item[96];
+            size_t len = strcspn(p, ",");
+            if (len >= sizeof item) return -1;
+            memcpy(item, p, len);
+            item[len] = '\0';
+            char *colon = strchr(item, ':');
+            if (!colon) { *why = "a point lacks its ':'"; return -1; }
+            *colon = '\0';
+            if (n == VBI_MAX_PROFILE_POINTS) { *why = "more than 32 points"; return -1; }
+            if (parse_double(item, &mo->point_first[n]) != 0 ||
+                parse_double(colon + 1, &mo->point_second[n]) != 0)
+                return -1;
+            n++;
+            p += len;
+            if (*p == ',') p++;
+        }
+        mo->n_points = n;
         return 0;
     }
     case KEY_LIST: {
@@ -536,6 +567,18 @@ vbi_status vbi_case_get(const vbi_case *c, const char *name, char *out, size_t o
     case KEY_BOOL: snprintf(out, outsz, "%s", *(const bool *)field ? "true" : "false"); break;
     case KEY_ENUM: snprintf(out, outsz, "%s", k->names[*(const int *)field]); break;
     case KEY_STRING: snprintf(out, outsz, "%s", field); break;
+    case KEY_PAIRS: {
+        size_t used = 0;
+        out[0] = '\0';
+        for (int i = 0; i < c->motion.n_points; i++) {
+            char a[32], b[32];
+            format_exact(a, sizeof a, c->motion.point_first[i]);
+            format_exact(b, sizeof b, c->motion.point_second[i]);
+            used += (size_t)snprintf(out + used, used < outsz ? outsz - used : 0, "%s%s:%s",
+                                     i ? ", " : "", a, b);
+        }
+        break;
+    }
     case KEY_LIST: {
         size_t used = 0;
         out[0] = '\0';

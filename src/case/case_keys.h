@@ -15,6 +15,7 @@ typedef enum key_type {
     KEY_BOOL,        /* true/false, yes/no, on/off, 1/0 */
     KEY_ENUM,        /* one of names[] (stored as int) */
     KEY_LIST,        /* comma-separated numbers: output.probes */
+    KEY_PAIRS,       /* comma-separated "a:b" pairs: motion.points */
     KEY_STRING
 } key_type;
 

@@ -114,6 +114,46 @@ vbi_status vbi_case_check_key(const vbi_case *c, const char *name, char *err, si
     return check_range(c, &case_key_table(&n)[idx], err, errsz);
 }
 
+static bool key_was_set(const vbi_case *c, const char *section, const char *name)
+{
+    int idx = case_key_find(section, name);
+    return idx >= 0 && c->key_line[idx] >= 0;
+}
+
+/* A speed profile: points ascending in their first value; speeds >= 0; a
+ * time table from t = 0; motion.a (and for positions motion.v0) not given a
+ * value other than its default, so that no value is silently ignored. */
+static vbi_status validate_profile(const vbi_case *c, char *err, size_t errsz)
+{
+    const vbi_motion *mo = &c->motion;
+    bool by_time = mo->profile == VBI_PROFILE_TIME_ACCELERATION;
+    if (mo->n_points == 0)
+        return key_error(c, "motion", "points", err, errsz, NAN,
+                         "this motion.profile needs a table of points (first:second, ...)");
+    vbi_case defaults;
+    vbi_case_defaults(&defaults);
+    if (key_was_set(c, "motion", "a") && mo->a != defaults.motion.a)
+        return key_error(c, "motion", "a", err, errsz, mo->a,
+                         "not used with a table in motion.points; leave it out");
+    if (!by_time && key_was_set(c, "motion", "v0") && mo->v0 != defaults.motion.v0)
+        return key_error(c, "motion", "v0", err, errsz, mo->v0,
+                         "not used with motion.profile = position_speed (the table gives the "
+                         "speed); leave it out");
+    if (by_time && mo->point_first[0] != 0.0)
+        return key_error(c, "motion", "points", err, errsz, mo->point_first[0],
+                         "a time_acceleration table starts at t = 0 (its first point is 0:a)");
+    for (int i = 0; i < mo->n_points; i++) {
+        if (i > 0 && !(mo->point_first[i] > mo->point_first[i - 1]))
+            return key_error(c, "motion", "points", err, errsz, mo->point_first[i],
+                             by_time ? "times must increase from point to point"
+                                     : "positions must increase from point to point");
+        if (!by_time && mo->point_second[i] < 0.0)
+            return key_error(c, "motion", "points", err, errsz, mo->point_second[i],
+                             "speeds must be >= 0 m/s");
+    }
+    return VBI_OK;
+}
+
 vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz)
 {
     vbi_status st = check_ranges(c, err, errsz);
@@ -128,6 +168,11 @@ vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz)
     }
 
     const vbi_motion *mo = &c->motion;
+    if (mo->profile != VBI_PROFILE_UNIFORM) return validate_profile(c, err, errsz);
+    if (mo->n_points > 0)
+        return key_error(c, "motion", "points", err, errsz, mo->point_first[0],
+                         "a table of points needs motion.profile = position_speed or "
+                         "time_acceleration");
     if (mo->v0 == 0.0 && mo->a < 0.0)
         return key_error(c, "motion", "a", err, errsz, mo->a,
                          "a vehicle at rest (motion.v0 = 0) cannot brake; use a >= 0");

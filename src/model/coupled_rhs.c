@@ -1,23 +1,16 @@
 /* MODEL.md's equations of motion, and nothing else. */
 #include <math.h>
 
-#include "vbi/model.h"
+#include "model/motion.h"
 
-/* Segment-fixed speed and acceleration: inside a moving segment the formulas
- * hold even a rounding error past the stop time, so each step stays smooth. */
+/* The segment's phase gives position, speed and acceleration: its formulas
+ * hold even a rounding error past the phase's end, so each step stays smooth. */
 static void segment_motion(const vbi_model *m, const vbi_segment *seg, double t, double *x_front,
                            double *v, double *a)
 {
-    if (seg->moving) {
-        *x_front = m->front_start + m->v0 * t + 0.5 * m->a * t * t;
-        *v = m->v0 + m->a * t;
-        *a = m->a;
-    } else {
-        vbi_kinematics k = vbi_model_kinematics(m, m->t_stop);
-        *x_front = k.x[VBI_FRONT];
-        *v = 0.0;
-        *a = 0.0;
-    }
+    const vbi_motion_phase *p = &m->phase[seg->phase];
+    vbi_motion_phase_state(p, t, x_front, v);
+    *a = p->a;
 }
 
 /* Mode shapes sin(n pi x / L) and slopes (n pi / L) cos(n pi x / L) for
@@ -134,7 +127,7 @@ void vbi_coupled_rhs(const vbi_model *m, const vbi_segment *seg, double t, const
         double vertical_traction = m->slope_traction ? ax[i].traction * ax[i].deck_slope : 0.0;
         ydot[4 + i] = (ax[i].suspension_force - ax[i].tyre_force + vertical_traction) / m->axle_mass[i];
     }
-    double a = seg->moving ? m->a : 0.0;
+    double a = m->phase[seg->phase].a;
     const double S_r = ax[VBI_REAR].suspension_force, S_f = ax[VBI_FRONT].suspension_force;
     ydot[6] = (-S_r - S_f) / m->body_mass;
     ydot[7] = (m->cg_distance[VBI_REAR] * S_r - m->cg_distance[VBI_FRONT] * S_f -

@@ -63,13 +63,13 @@ static void collect_events(vbi_model *m)
 {
     double candidates[VBI_MAX_EVENTS];
     int n = 0;
+    for (int i = 1; i < m->n_phases; i++) candidates[n++] = m->phase[i].t0;
     for (int axle = 0; axle < VBI_AXLES; axle++) {
         double offset = axle == VBI_REAR ? m->axle_spacing : 0.0;
         double x0 = m->front_start - offset;
         candidates[n++] = vbi_time_to_travel(m, 0.0 - x0);     /* entry */
         candidates[n++] = vbi_time_to_travel(m, m->span - x0); /* exit */
     }
-    candidates[n++] = m->t_stop;
     m->n_events = 0;
     qsort(candidates, (size_t)n, sizeof candidates[0], compare_double);
     for (int i = 0; i < n; i++) {
@@ -122,10 +122,8 @@ vbi_status vbi_model_init(vbi_model *m, const vbi_case *c, char *err, size_t err
     memset(m, 0, sizeof *m);
     derive_bridge(m, &c->bridge);
     derive_vehicle(m, &c->vehicle, c->physics.gravity);
-    m->v0 = c->motion.v0;
-    m->a = c->motion.a;
     m->front_start = c->motion.front_start;
-    m->t_stop = m->a < 0.0 ? -m->v0 / m->a : INFINITY;
+    vbi_motion_build(m, &c->motion);
     m->slope_traction = c->physics.slope_traction;
     m->convective_term = c->physics.convective_term;
     m->gravity = c->physics.gravity;
@@ -184,8 +182,10 @@ vbi_segment vbi_model_segment(const vbi_model *m, double t0, double t1)
 {
     vbi_segment seg = {.t0 = t0, .t1 = t1};
     /* the axle set is fixed inside a segment: decide it at the midpoint */
-    vbi_kinematics k = vbi_model_kinematics(m, 0.5 * (t0 + t1));
+    double mid = 0.5 * (t0 + t1);
+    vbi_kinematics k = vbi_model_kinematics(m, mid);
     for (int i = 0; i < VBI_AXLES; i++) seg.on_bridge[i] = axle_on_span(m, k.x[i]);
     seg.moving = !k.stopped;
+    seg.phase = vbi_motion_phase_at(m, mid);
     return seg;
 }
