@@ -28,6 +28,10 @@ add_test(NAME report_keeps_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_keep
 set_tests_properties(report_keeps_files PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" LABELS report)
 
+add_test(NAME report_set COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_set.sh $<TARGET_FILE:vbi_cli>)
+set_tests_properties(report_set PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" LABELS report)
+
 # The command-line contract users' scripts rely on, checked by the shared tool.
 find_program(PYTHON3 python3 REQUIRED)
 set(VBI_CONTRACT_TOOL ${CMAKE_SOURCE_DIR}/../shared/tools/check-contract)

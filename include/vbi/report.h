@@ -51,7 +51,8 @@ typedef struct vbi_study {
  * value applied with vbi_case_set("vary=value") and validated, and the model
  * of each checked. Fails (VBI_ERR_INPUT) on a bad file, an unknown vary key,
  * an empty value list or a bad value, naming the file, key and value. */
-vbi_status vbi_study_load(vbi_study *s, const char *path, char *err, size_t errsz);
+vbi_status vbi_study_load(vbi_study *s, const char *path, const char *const *sets, int n_sets,
+                          char *err, size_t errsz);
 
 /* Simulates every run of n studies, in parallel on `threads` threads (0: one
  * per CPU), each with its own solver. */
@@ -105,6 +106,8 @@ typedef struct vbi_report_options {
     int threads;          /* simulation threads; 0: one per CPU */
     size_t max_bytes;     /* size budget of report.html (animation frames give way) */
     const char *command;  /* shown in the report as how it was made; NULL: none */
+    const char *const *sets; /* "section.key=value" overrides applied to every case file after */
+    int n_sets;              /* it is read, as --set does for vbi run */
 } vbi_report_options;
 
 typedef struct vbi_report_stats {

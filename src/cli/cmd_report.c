@@ -7,7 +7,7 @@
 #include "vbi/report.h"
 
 static const char usage[] =
-    "usage: vbi report PATH -o DIR [--threads N] [--max-mb MB] [--quiet]\n"
+    "usage: vbi report PATH -o DIR [--set section.key=value]... [--threads N] [--max-mb MB] [--quiet]\n"
     "  PATH is a case file, a sweep folder (vbi sweep's output, with sweep.csv) or a\n"
     "  folder of case files and sweep folders (in name order). A case with a\n"
     "  [study] section (vary = section.key, values = v1, v2, ..., title, x_axis =\n"
@@ -20,6 +20,7 @@ static const char usage[] =
     "  Writes DIR/report.html (self-contained: opens offline), DIR/figures/*.png\n"
     "  (figure.width x figure.height px, times figure.scale) and DIR/data/*.csv;\n"
     "  nothing is left in DIR if any case fails.\n"
+    "  --set k=v     override a key of every case file after it is read (repeatable)\n"
     "  --threads N   simulation threads (default: one per CPU)\n"
     "  --max-mb MB   size budget of report.html (default 25); animation frames give way\n"
     "  Exit status: 0 ok, 1 bad input, 2 solver failure, 3 file or render error.\n";
@@ -29,17 +30,24 @@ typedef struct report_args {
     int threads;
     double max_mb;
     bool quiet;
+    const char *sets[CLI_MAX_SETS];
+    int n_sets;
 } report_args;
 
 static int parse(int argc, char **argv, report_args *a)
 {
-    *a = (report_args){NULL, NULL, 0, 25.0, false};
+    *a = (report_args){.max_mb = 25.0};
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         bool has_value = i + 1 < argc;
         if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) { fputs(usage, stdout); return -1; }
         if (strcmp(arg, "-q") == 0 || strcmp(arg, "--quiet") == 0) { a->quiet = true; continue; }
         if ((strcmp(arg, "-o") == 0 || strcmp(arg, "--out") == 0) && has_value) { a->out = argv[++i]; continue; }
+        if ((strcmp(arg, "--set") == 0 || strcmp(arg, "-s") == 0) && has_value) {
+            if (a->n_sets == CLI_MAX_SETS) { fprintf(stderr, "vbi report: more than %d --set options\n", CLI_MAX_SETS); return 1; }
+            a->sets[a->n_sets++] = argv[++i];
+            continue;
+        }
         if (strcmp(arg, "--threads") == 0 && has_value) {
             char *end;
             long n = strtol(argv[++i], &end, 10);
@@ -71,11 +79,15 @@ int cmd_report(int argc, char **argv)
     int rc = parse(argc, argv, &a);
     if (rc) return rc < 0 ? 0 : 1;
     char command[2 * VBI_PATH_SIZE];
-    snprintf(command, sizeof command, "vbi report %s -o %s", a.path, a.out);
+    size_t used = (size_t)snprintf(command, sizeof command, "vbi report %s -o %s", a.path, a.out);
+    for (int i = 0; i < a.n_sets && used < sizeof command; i++)
+        used += (size_t)snprintf(command + used, sizeof command - used, " --set %s", a.sets[i]);
     vbi_report_options o = vbi_report_defaults();
     o.threads = a.threads;
     o.max_bytes = (size_t)(a.max_mb * 1e6);
     o.command = command;
+    o.sets = a.sets;
+    o.n_sets = a.n_sets;
     vbi_report_stats s;
     char err[VBI_ERRMSG_SIZE];
     vbi_status st = vbi_report_write(a.path, a.out, &o, &s, err, sizeof err);

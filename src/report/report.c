@@ -355,7 +355,8 @@ static void unique_sweep_ids(report_work *w)
     }
 }
 
-static vbi_status load_all(report_work *w, const char *input, char *err, size_t errsz)
+static vbi_status load_all(report_work *w, const char *input, const vbi_report_options *o,
+                           char *err, size_t errsz)
 {
     vbi_status st = list_inputs(input, &w->in, err, errsz);
     if (st) return st;
@@ -369,9 +370,11 @@ static vbi_status load_all(report_work *w, const char *input, char *err, size_t 
     w->sweeps = calloc((size_t)w->n_sweeps + 1, sizeof *w->sweeps);
     if (!w->studies || !w->figures || !w->animations || !w->points || !w->sweeps)
         return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-    for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->in.cases[i], err, errsz);
+    for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->in.cases[i], o->sets, o->n_sets,
+                                                          err, errsz);
     unique_ids(w->studies, w->n);
-    for (int i = 0; i < w->n_sweeps && !st; i++) st = report_sweep_open(&w->sweeps[i], w->in.sweeps[i], err, errsz);
+    for (int i = 0; i < w->n_sweeps && !st; i++) st = report_sweep_open(&w->sweeps[i], w->in.sweeps[i], o->sets,
+                                                                   o->n_sets, err, errsz);
     unique_sweep_ids(w);
     return st;
 }
@@ -481,7 +484,7 @@ vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_re
     memset(stats, 0, sizeof *stats);
     report_work w = {0};
     /* every input is read and checked before anything is written */
-    vbi_status st = load_all(&w, input, err, errsz);
+    vbi_status st = load_all(&w, input, o, err, errsz);
     struct stat sb;
     bool out_existed = stat(out_dir, &sb) == 0;
     char build_dir[VBI_PATH_SIZE * 2];

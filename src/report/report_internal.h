@@ -73,7 +73,8 @@ bool report_is_sweep_case(const char *path);
 
 /* Reads a sweep folder (its sweep.csv checked and summarised) or a sweep
  * case file's definition (run later by report_sweep_run). */
-vbi_status report_sweep_open(report_sweep *s, const char *path, char *err, size_t errsz);
+vbi_status report_sweep_open(report_sweep *s, const char *path, const char *const *sets,
+                             int n_sets, char *err, size_t errsz);
 
 /* Runs a case file's sweep into build/sweeps/<id> and reads its sweep.csv;
  * nothing to do for a folder. */

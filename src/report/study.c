@@ -131,13 +131,15 @@ static vbi_status check_vary(const vbi_study *s, char *err, size_t errsz)
     return VBI_OK;
 }
 
-vbi_status vbi_study_load(vbi_study *s, const char *path, char *err, size_t errsz)
+vbi_status vbi_study_load(vbi_study *s, const char *path, const char *const *sets, int n_sets,
+                          char *err, size_t errsz)
 {
     memset(s, 0, sizeof *s);
     snprintf(s->path, sizeof s->path, "%s", path);
     study_id(path, s->id, sizeof s->id);
     vbi_case_defaults(&s->base);
     vbi_status st = vbi_case_load(&s->base, path, err, errsz);
+    for (int i = 0; st == VBI_OK && i < n_sets; i++) st = vbi_case_set(&s->base, sets[i], err, errsz);
     if (st) return st;
     s->description = opening_comment(path);
     const vbi_study_settings *ss = &s->base.study;

@@ -292,20 +292,24 @@ static void summary_title(report_sweep *s, const char *dir)
     fclose(f);
 }
 
-vbi_status report_sweep_open(report_sweep *s, const char *path, char *err, size_t errsz)
+vbi_status report_sweep_open(report_sweep *s, const char *path, const char *const *sets,
+                             int n_sets, char *err, size_t errsz)
 {
     memset(s, 0, sizeof *s);
     snprintf(s->source, sizeof s->source, "%s", path);
     sweep_id(path, s->id, sizeof s->id);
     struct stat sb;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        if (n_sets > 0)
+            return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                            "%s: --set %s cannot change a sweep that has already run", path, sets[0]);
         summary_title(s, path);
         snprintf(s->csv, sizeof s->csv, "%s/sweep.csv", path);
         return read_csv(s, err, errsz);
     }
     s->def = malloc(sizeof *s->def);
     if (!s->def) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-    vbi_status st = vbi_sweep_load(s->def, path, NULL, 0, err, errsz);
+    vbi_status st = vbi_sweep_load(s->def, path, sets, n_sets, err, errsz);
     if (!st) snprintf(s->title, sizeof s->title, "%s", s->def->base.title[0] ? s->def->base.title : s->id);
     return st;
 }
