@@ -267,6 +267,22 @@ static void format_exact(char *out, size_t outsz, double v)
     if (strtod(out, NULL) != v) snprintf(out, outsz, "%.17g", v);
 }
 
+/* The next comma-separated item of *p into item, advancing *p past its
+ * comma: 1 for an item, 0 at the end, -1 if it does not fit. *last says no
+ * comma followed it. */
+static int next_item(const char **p, char *item, size_t itemsz, bool *last)
+{
+    if (**p == '\0') return 0;
+    size_t len = strcspn(*p, ",");
+    if (len >= itemsz) return -1;
+    memcpy(item, *p, len);
+    item[len] = '\0';
+    *p += len;
+    *last = **p != ',';
+    if (!*last) (*p)++;
+    return 1;
+}
+
 /* Parses text into the key's field of c; returns 0, or -1 with *why set. */
 static int parse_value(vbi_case *c, const key_def *k, const char *text, const char **why)
 {
@@ -301,49 +317,41 @@ static int parse_value(vbi_case *c, const key_def *k, const char *text, const ch
     }
     case KEY_PAIRS: {
         /* only motion.points holds pairs */
-        vbi_motion *mo = &c->motion;
-        int n = 0;
-        const char *p = text;
-        while (*p) {
-            char item[96];
-            size_t len = strcspn(p, ",");
-            if (len >= sizeof item) return -1;
-            memcpy(item, p, len);
-            item[len] = '\0';
+        double first[VBI_MAX_PROFILE_POINTS], second[VBI_MAX_PROFILE_POINTS];
+        int n = 0, got;
+        char item[96];
+        bool last;
+        for (const char *p = text; (got = next_item(&p, item, sizeof item, &last)) > 0;) {
             char *colon = strchr(item, ':');
             if (!colon) { *why = "a point lacks its ':'"; return -1; }
             *colon = '\0';
             if (n == VBI_MAX_PROFILE_POINTS) { *why = "more than 32 points"; return -1; }
-            if (parse_double(item, &mo->point_first[n]) != 0 ||
-                parse_double(colon + 1, &mo->point_second[n]) != 0)
+            if (parse_double(item, &first[n]) != 0 || parse_double(colon + 1, &second[n]) != 0)
                 return -1;
             n++;
-            p += len;
-            if (*p == ',') p++;
         }
-        mo->n_points = n;
+        if (got < 0) return -1;
+        memcpy(c->motion.point_first, first, sizeof first);
+        memcpy(c->motion.point_second, second, sizeof second);
+        c->motion.n_points = n;
         return 0;
     }
     case KEY_LIST: {
         /* only output.probes is a list */
         double values[VBI_MAX_PROBES];
-        int n = 0;
+        int n = 0, got;
+        char item[64];
+        bool last;
         const char *p = text;
-        while (*p) {
-            char item[64];
-            size_t len = strcspn(p, ",");
-            if (len >= sizeof item) return -1;
-            memcpy(item, p, len);
-            item[len] = '\0';
-            char *s = item;
-            while (isspace((unsigned char)*s)) s++;
-            if (*s == '\0') { if (p[len] == '\0' && n > 0) break; return -1; }
+        while ((got = next_item(&p, item, sizeof item, &last)) > 0) {
+            char *v = item;
+            while (isspace((unsigned char)*v)) v++;
+            if (*v == '\0') { if (last && n > 0) break; return -1; } /* blank after a last comma */
             if (n == VBI_MAX_PROBES) { *why = "more than 32 values"; return -1; }
-            if (parse_double(s, &values[n]) != 0) return -1;
+            if (parse_double(v, &values[n]) != 0) return -1;
             n++;
-            p += len;
-            if (*p == ',') p++;
         }
+        if (got < 0) return -1;
         memcpy(c->output.probes, values, sizeof values);
         c->output.n_probes = n;
         return 0;
