@@ -3,25 +3,16 @@
 #   cmake -DVBI=<vbi> -DSRC=<tests/report> -DOUT=<dir> -P errors.cmake
 file(REMOVE_RECURSE ${OUT})
 
+include(${CMAKE_CURRENT_LIST_DIR}/report_failure.cmake)
 function(expect_failure input out)  # ARGN: strings the message must hold
-  execute_process(COMMAND ${VBI} report ${input} -o ${out}
-                  RESULT_VARIABLE rc ERROR_VARIABLE stderr OUTPUT_VARIABLE stdout)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "${input}: exit ${rc}, want 1 (${stderr})")
-  endif()
-  foreach(s ${ARGN})
-    string(FIND "${stderr}" "${s}" at)
-    if(at LESS 0)
-      message(FATAL_ERROR "${input}: the message does not name '${s}': ${stderr}")
-    endif()
-  endforeach()
+  report_must_fail(${input} ${out} ${ARGN})
   if(EXISTS ${out}/report.html OR EXISTS ${out}/figures OR EXISTS ${out}/data OR EXISTS ${out}/.vbi-report.partial)
     message(FATAL_ERROR "${input}: a report was left in ${out}")
   endif()
   if(EXISTS ${out})
     message(FATAL_ERROR "${input}: ${out} was created and left behind")
   endif()
-  message(STATUS "${input}: ${stderr}")
+  message(STATUS "${input}: ${REPORT_STDERR}")
 endfunction()
 
 expect_failure(${SRC}/bad/unknown_key.ini ${OUT}/a "unknown_key.ini" "study.vary" "motion.speed")

@@ -75,22 +75,13 @@ if(NOT at LESS 0)
 endif()
 
 # bad sweep folders: exit 1, a clear message, no report left
+include(${CMAKE_CURRENT_LIST_DIR}/report_failure.cmake)
 function(expect_failure input out)  # ARGN: strings the message must hold
-  execute_process(COMMAND ${VBI} report ${input} -o ${out}
-                  RESULT_VARIABLE rc ERROR_VARIABLE stderr OUTPUT_VARIABLE stdout)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "${input}: exit ${rc}, want 1 (${stderr})")
-  endif()
-  foreach(s ${ARGN})
-    string(FIND "${stderr}" "${s}" at)
-    if(at LESS 0)
-      message(FATAL_ERROR "${input}: the message does not name '${s}': ${stderr}")
-    endif()
-  endforeach()
+  report_must_fail(${input} ${out} ${ARGN})
   if(EXISTS ${out})
     message(FATAL_ERROR "${input}: ${out} was created and left behind")
   endif()
-  message(STATUS "${input}: ${stderr}")
+  message(STATUS "${input}: ${REPORT_STDERR}")
 endfunction()
 
 file(MAKE_DIRECTORY ${OUT}/bad/missing)
