@@ -84,7 +84,6 @@ typedef struct vbi_kinematics {
 typedef struct vbi_segment {
     double t0, t1;
     bool on_bridge[VBI_AXLES];
-    bool moving;
     int phase; /* the motion phase of the whole segment */
 } vbi_segment;
 

@@ -185,7 +185,6 @@ vbi_segment vbi_model_segment(const vbi_model *m, double t0, double t1)
     double mid = 0.5 * (t0 + t1);
     vbi_kinematics k = vbi_model_kinematics(m, mid);
     for (int i = 0; i < VBI_AXLES; i++) seg.on_bridge[i] = axle_on_span(m, k.x[i]);
-    seg.moving = !k.stopped;
     seg.phase = vbi_motion_phase_at(m, mid);
     return seg;
 }
