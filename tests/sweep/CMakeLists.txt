@@ -3,6 +3,7 @@ add_executable(sweep_test_def test_sweep_def.c ${CMAKE_CURRENT_SOURCE_DIR}/../te
 target_include_directories(sweep_test_def PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sweep_test_def PRIVATE vbi)
 add_test(NAME sweep_definition COMMAND sweep_test_def)
+set_tests_properties(sweep_definition PROPERTIES LABELS sweep)
 
 find_program(PYTHON3 python3 REQUIRED)
 set(VBI_SWEEP_MODES vs_run threads shards resume bad_input)
@@ -15,7 +16,7 @@ foreach(mode ${VBI_SWEEP_MODES})
   add_test(NAME sweep_cli_${mode}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.py ${mode} $<TARGET_FILE:vbi_cli>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} ${VBI_SWEEP_MPIEXEC})
-  set_tests_properties(sweep_cli_${mode} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(sweep_cli_${mode} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS sweep)
 endforeach()
 if(VBI_MPI)
   # mpirun refuses root without these (CI containers run as root)
