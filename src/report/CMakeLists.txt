@@ -1,5 +1,21 @@
 # Studies, the paper's claims and the HTML report; animation frames as WebP (libwebp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
-target_sources(vbi PRIVATE study.c reference.c extra_figures.c claims.c anim.c html.c report.c sweep_report.c)
+
+# The report's style and player script are files in assets/, embedded as a
+# string table the way the shaders are (editing one reruns the script).
+file(GLOB VBI_REPORT_ASSETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/*)
+set(VBI_REPORT_ASSETS_C ${CMAKE_CURRENT_BINARY_DIR}/report_assets.c)
+add_custom_command(
+  OUTPUT ${VBI_REPORT_ASSETS_C}
+  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${VBI_REPORT_ASSETS}" -DOUT=${VBI_REPORT_ASSETS_C}
+          -DTABLE=vbi_report_assets -P ${CMAKE_SOURCE_DIR}/src/render/embed_shaders.cmake
+  DEPENDS ${VBI_REPORT_ASSETS} ${CMAKE_SOURCE_DIR}/src/render/embed_shaders.cmake
+  COMMENT "Embedding the report's style and script"
+  VERBATIM)
+add_custom_target(vbi_report_assets DEPENDS ${VBI_REPORT_ASSETS_C})
+add_dependencies(vbi vbi_report_assets)
+
+target_sources(vbi PRIVATE study.c reference.c extra_figures.c claims.c anim.c html.c report.c sweep_report.c
+               ${VBI_REPORT_ASSETS_C})
 target_link_libraries(vbi PUBLIC PkgConfig::WEBP)
