@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/number_text.h"
 #include "render/plot.h"
 
 static const rgba8 INK = {40, 40, 40, 255};
@@ -38,17 +39,9 @@ plot_ticks plot_nice_ticks(double lo, double hi, int max_ticks)
 
 void plot_format_tick(double v, int decimals, char *out, size_t outsz)
 {
-    char buf[32];
     if (decimals > 12) decimals = 12;
     if (!(fabs(v) < 1e15)) v = 0; /* ticks are finite and modest; keep the text short */
-    snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    /* "-0.0" is zero; other negatives get the typographic minus sign */
-    bool negative = buf[0] == '-';
-    bool zero = strspn(buf + negative, "0.") == strlen(buf + negative);
-    if (negative && !zero)
-        snprintf(out, outsz, "\xe2\x88\x92%s", buf + 1);
-    else
-        snprintf(out, outsz, "%s", buf + (negative ? 1 : 0));
+    number_text_format(out, outsz, "%.*f", decimals, v);
 }
 
 void plot_begin(plot *p, canvas *cv, const text_atlas *ta, plot_rect r)

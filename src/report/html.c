@@ -9,6 +9,7 @@
 
 #include "report/report_internal.h"
 #include "common/decimal.h"
+#include "common/number_text.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/io.h"
 
@@ -83,9 +84,8 @@ static vbi_status read_bytes(const char *path, unsigned char **out, size_t *n, c
 static void num(FILE *f, const char *fmt, double v)
 {
     char buf[64];
-    snprintf(buf, sizeof buf, fmt, v);
-    if (buf[0] == '-') fprintf(f, "\xe2\x88\x92%s", buf + 1);
-    else fputs(buf, f);
+    number_text_format(buf, sizeof buf, fmt, v);
+    fputs(buf, f);
 }
 
 /* ---- sections ------------------------------------------------------------ */

@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "common/number_text.h"
 #include "report/report_internal.h"
 #include "vbi/clock.h"
 #include "vbi/io.h"
@@ -107,21 +108,23 @@ static void free_inputs(report_inputs *in)
     free(in->sweeps);
 }
 
-static bool id_taken(const vbi_study *s, int i)
+static bool id_taken(char *const *ids, int i)
 {
     for (int j = 0; j < i; j++)
-        if (strcmp(s[i].id, s[j].id) == 0) return true;
+        if (strcmp(ids[i], ids[j]) == 0) return true;
     return false;
 }
 
-/* Two files may reduce to one id ("a b.ini", "a_b.ini"): number the later ones. */
-static void unique_ids(vbi_study *s, int n)
+/* Two files may reduce to one id ("a b.ini", "a_b.ini"), and a sweep's id
+ * must differ from every study's: ids[i] (VBI_STUDY_ID_SIZE bytes each) that
+ * an earlier one has is numbered "_2", "_3", ... until it is new. */
+static void unique_ids(char *const *ids, int n)
 {
     for (int i = 1; i < n; i++) {
         char base[VBI_STUDY_ID_SIZE];
-        snprintf(base, sizeof base, "%.50s", s[i].id);
-        for (int k = 2; id_taken(s, i) && k < 10000; k++)
-            if (snprintf(s[i].id, sizeof s[i].id, "%s_%d", base, k) < 0) break;
+        snprintf(base, sizeof base, "%.50s", ids[i]);
+        for (int k = 2; id_taken(ids, i) && k < 10000; k++)
+            if (snprintf(ids[i], VBI_STUDY_ID_SIZE, "%s_%d", base, k) < 0) break;
     }
 }
 
@@ -198,8 +201,7 @@ static vbi_status make_build_dir(const char *out, char *build, size_t buildsz, c
 static void signed_text(const char *v, char *out, size_t outsz)
 {
     while (*v == ' ') v++;
-    if (v[0] == '-') snprintf(out, outsz, "\xe2\x88\x92%s", v + 1);
-    else snprintf(out, outsz, "%s", v);
+    number_text_minus(v, out, outsz);
 }
 
 static void quantity(const char *key, const char *value, char *out, size_t outsz)
@@ -385,19 +387,20 @@ static void work_free(report_work *w)
     free_inputs(&w->in);
 }
 
-/* A sweep's id must differ from every study's and earlier sweep's. */
-static void unique_sweep_ids(report_work *w)
+_Static_assert(sizeof ((vbi_study *)0)->id == VBI_STUDY_ID_SIZE &&
+                   sizeof ((report_sweep *)0)->id == VBI_STUDY_ID_SIZE,
+               "unique_ids numbers ids of VBI_STUDY_ID_SIZE bytes");
+
+/* Every study's and sweep's id unique, the studies' first. */
+static vbi_status unique_report_ids(report_work *w, char *err, size_t errsz)
 {
-    for (int i = 0; i < w->n_sweeps; i++) {
-        char base[VBI_STUDY_ID_SIZE];
-        snprintf(base, sizeof base, "%.50s", w->sweeps[i].id);
-        for (int k = 2; k < 10000; k++) {
-            bool taken = false;
-            for (int j = 0; j < w->n; j++) taken |= strcmp(w->studies[j].id, w->sweeps[i].id) == 0;
-            for (int j = 0; j < i; j++) taken |= strcmp(w->sweeps[j].id, w->sweeps[i].id) == 0;
-            if (!taken || snprintf(w->sweeps[i].id, sizeof w->sweeps[i].id, "%s_%d", base, k) < 0) break;
-        }
-    }
+    char **ids = malloc(((size_t)w->n + (size_t)w->n_sweeps + 1) * sizeof *ids);
+    if (!ids) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    for (int i = 0; i < w->n; i++) ids[i] = w->studies[i].id;
+    for (int i = 0; i < w->n_sweeps; i++) ids[w->n + i] = w->sweeps[i].id;
+    unique_ids(ids, w->n + w->n_sweeps);
+    free(ids);
+    return VBI_OK;
 }
 
 static vbi_status load_all(report_work *w, const char *input, const vbi_report_options *o,
@@ -418,10 +421,9 @@ static vbi_status load_all(report_work *w, const char *input, const vbi_report_o
         return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
     for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->in.cases[i], o->sets, o->n_sets,
                                                           err, errsz);
-    unique_ids(w->studies, w->n);
     for (int i = 0; i < w->n_sweeps && !st; i++) st = report_sweep_open(&w->sweeps[i], w->in.sweeps[i], o->sets,
                                                                    o->n_sets, err, errsz);
-    unique_sweep_ids(w);
+    if (!st) st = unique_report_ids(w, err, errsz);
     return st;
 }
 

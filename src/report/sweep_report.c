@@ -12,6 +12,7 @@
 
 #include "report/report_internal.h"
 #include "common/decimal.h"
+#include "common/number_text.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/io.h"
 
@@ -233,9 +234,7 @@ static vbi_status scan_csv(report_sweep *s, char *err, size_t errsz)
 
 static void signed_number(double v, char *out, size_t outsz)
 {
-    char buf[32];
-    snprintf(buf, sizeof buf, "%.6g", v);
-    if (snprintf(out, outsz, "%s%s", buf[0] == '-' ? "\xe2\x88\x92" : "", buf + (buf[0] == '-')) < 0) out[0] = '\0';
+    number_text_format(out, outsz, "%.6g", v);
 }
 
 static void make_worst_label(report_sweep *s)
