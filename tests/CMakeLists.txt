@@ -24,6 +24,10 @@ vbi_test(test_vbi2d)
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:vbi_cli>)
 set_tests_properties(cli_bad_input PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+add_test(NAME hostile_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files.sh $<TARGET_FILE:vbi_cli>)
+set_tests_properties(hostile_files PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
 add_test(NAME examples_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_run.sh $<TARGET_FILE:vbi_cli>)
 set_tests_properties(examples_run PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" LABELS render)

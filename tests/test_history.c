@@ -1,5 +1,6 @@
 /* history.csv and summary.json: the file holds the samples to ten digits,
  * the documented columns, and appears only when complete. */
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +20,20 @@ typedef struct both {
     int n, cols;
     double values[MAX_ROWS][MAX_COLS];
 } both;
+
+/* The history.csv.<8 hex>.partial files in dir. */
+static int count_partials(const char *dir)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    for (struct dirent *e; d && (e = readdir(d));) {
+        size_t len = strlen(e->d_name);
+        n += strncmp(e->d_name, "history.csv.", 12) == 0 && len > 8 &&
+             strcmp(e->d_name + len - 8, ".partial") == 0;
+    }
+    if (d) closedir(d);
+    return n;
+}
 
 static int write_and_keep(void *user, const vbi_sample *s, char *msg, size_t msgsz)
 {
@@ -45,18 +60,17 @@ int main(void)
     test_model(&m, &c);
     char dir[] = "/tmp/vbi_test_history_XXXXXX";
     CHECK(mkdtemp(dir) != NULL, "mkdtemp");
-    char path[256], partial[300];
+    char path[256];
     snprintf(path, sizeof path, "%s/history.csv", dir);
-    snprintf(partial, sizeof partial, "%s.partial", path);
     char err[VBI_ERRMSG_SIZE];
     both *b = calloc(1, sizeof *b);
     CHECK(vbi_history_open(&b->writer, path, &m, err, sizeof err) == VBI_OK, "%s", err);
-    CHECK(access(path, F_OK) != 0 && access(partial, F_OK) == 0, "written under a .partial name");
+    CHECK(access(path, F_OK) != 0 && count_partials(dir) == 1, "written under a .partial name");
     vbi_sampler s = {.t0 = 0.0, .step = c.output.step, .fn = write_and_keep, .user = b};
     vbi_run_result r;
     CHECK(vbi_simulate_case(&c, &m, &s, 1, &r, err, sizeof err) == VBI_OK, "%s", err);
     CHECK(vbi_history_close(b->writer, true, err, sizeof err) == VBI_OK, "%s", err);
-    CHECK(access(path, F_OK) == 0 && access(partial, F_OK) != 0, "renamed when complete");
+    CHECK(access(path, F_OK) == 0 && count_partials(dir) == 0, "renamed when complete");
 
     FILE *f = fopen(path, "r");
     char line[4096];

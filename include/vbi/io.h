@@ -1,11 +1,14 @@
 /* vbi/io.h: files that appear only when complete.
  *
- * Every output file is written under "<path>.partial" and renamed over
- * <path> when it is whole, so a crash or an error never leaves a
- * half-written file that looks finished. */
+ * Every output file is written under a fresh "<path>.<8 hex>.partial" and
+ * renamed over <path> when it is whole, so a crash or an error never leaves
+ * a half-written file that looks finished. The temporary name is created
+ * exclusively (never an existing file, link or FIFO), and the rename
+ * replaces a link at <path> instead of writing through it. */
 #ifndef VBI_IO_H
 #define VBI_IO_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "vbi/status.h"
@@ -13,10 +16,11 @@
 typedef struct vbi_atomic_file {
     FILE *f;
     char path[1024];
-    char partial_path[1040];
+    char partial_path[1056];
 } vbi_atomic_file;
 
-/* Opens "<path>.partial" for writing (binary). */
+/* Creates "<path>.<8 hex>.partial" for writing (binary, mode 0666 less the
+ * umask); fails if path is a folder. */
 vbi_status vbi_atomic_open(vbi_atomic_file *af, const char *path, char *err, size_t errsz);
 
 /* Flushes, closes and renames into place; on any failure removes the partial file. */
@@ -27,6 +31,11 @@ void vbi_atomic_abandon(vbi_atomic_file *af);
 
 /* Writes text and a final newline to path through a .partial file. */
 vbi_status vbi_write_text_file(const char *path, const char *text, char *err, size_t errsz);
+
+/* Opens path for reading and appending (a journal) without following a link
+ * at it: creates it exclusively when absent, refuses anything but a regular
+ * file; *existed says whether it was there. */
+vbi_status vbi_append_open(const char *path, FILE **out, bool *existed, char *err, size_t errsz);
 
 /* Removes an earlier output file (a regular file or a link, never a
  * folder) so that a failed run cannot leave the previous run's file looking

@@ -128,10 +128,19 @@ bool vbi_render_have_ffmpeg(void)
     return false;
 }
 
+/* ffmpeg writes into a fresh folder of its own (mkdtemp: created here, mode
+ * 0700), so no link planted beside the output can take its file; the file
+ * is renamed into place when ffmpeg succeeds. */
 typedef struct video {
     FILE *pipe;
-    char path[VBI_PATH_SIZE], partial[VBI_PATH_SIZE + 16];
+    char path[VBI_PATH_SIZE], dir[VBI_PATH_SIZE + 32], partial[2 * VBI_PATH_SIZE + 48];
 } video;
+
+static void video_discard(video *v)
+{
+    remove(v->partial);
+    rmdir(v->dir);
+}
 
 static vbi_status video_open(video *v, const char *path, const vbi_render_settings *rs, char *err,
                              size_t errsz)
@@ -144,7 +153,13 @@ static vbi_status video_open(video *v, const char *path, const vbi_render_settin
     if (strchr(path, '\'') || strlen(path) >= sizeof v->path)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "unusable video path '%s'", path);
     snprintf(v->path, sizeof v->path, "%s", path);
-    snprintf(v->partial, sizeof v->partial, "%s.partial", path);
+    const char *slash = strrchr(path, '/');
+    int dir_len = slash ? (int)(slash - path) : 1;
+    snprintf(v->dir, sizeof v->dir, "%.*s/.vbi-video.XXXXXX", dir_len, slash ? path : ".");
+    if (!mkdtemp(v->dir))
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot create a folder beside %s: %s", path,
+                        strerror(errno));
+    snprintf(v->partial, sizeof v->partial, "%s/%s.partial", v->dir, slash ? slash + 1 : path);
     char cmd[2 * VBI_PATH_SIZE + 512];
     /* raw RGBA comes bottom-up from GL: vflip; yuv420p needs even sizes: pad */
     snprintf(cmd, sizeof cmd,
@@ -153,7 +168,11 @@ static vbi_status video_open(video *v, const char *path, const vbi_render_settin
              "-pix_fmt yuv420p -movflags +faststart -f mp4 '%s'",
              rs->width, rs->height, rs->fps, v->partial);
     v->pipe = popen(cmd, "w");
-    if (!v->pipe) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot start ffmpeg: %s", strerror(errno));
+    if (!v->pipe) {
+        int e = errno;
+        video_discard(v);
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot start ffmpeg: %s", strerror(e));
+    }
     return VBI_OK;
 }
 
@@ -162,15 +181,17 @@ static vbi_status video_close(video *v, bool commit, char *err, size_t errsz)
     if (!v->pipe) return VBI_OK;
     int rc = pclose(v->pipe);
     v->pipe = NULL;
-    if (!commit) { remove(v->partial); return VBI_OK; }
+    if (!commit) { video_discard(v); return VBI_OK; }
     if (rc != 0) {
-        remove(v->partial);
+        video_discard(v);
         return vbi_fail(err, errsz, VBI_ERR_IO, "ffmpeg failed writing %s (status %d)", v->path, rc);
     }
     if (rename(v->partial, v->path) != 0) {
-        remove(v->partial);
-        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot rename %s: %s", v->partial, strerror(errno));
+        int e = errno;
+        video_discard(v);
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot rename %s: %s", v->partial, strerror(e));
     }
+    rmdir(v->dir);
     return VBI_OK;
 }
 

@@ -231,16 +231,16 @@ static vbi_status run_pool(pool *p, int threads, char *err, size_t errsz)
 static bool file_exists(const char *path)
 {
     struct stat sb;
-    return stat(path, &sb) == 0;
+    return lstat(path, &sb) == 0; /* a link there is "something", never followed */
 }
 
-/* Reads an existing journal: checks its identity and header, counts the
- * complete rows (in run order) and cuts a torn last line. */
-static vbi_status resume_journal(pool *p, const char *meta, const char *header, char *err,
-                                 size_t errsz)
+/* Reads an existing journal f (open for reading and appending): checks its
+ * identity and header, counts the complete rows (in run order) and cuts a
+ * torn last line. */
+static vbi_status resume_journal(pool *p, FILE *f, const char *meta, const char *header,
+                                 char *err, size_t errsz)
 {
-    FILE *f = fopen(p->journal_path, "rb");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", p->journal_path);
+    rewind(f);
     char *line = NULL;
     size_t cap = 0;
     long n, good_end = 0, rows = 0;
@@ -275,8 +275,9 @@ static vbi_status resume_journal(pool *p, const char *meta, const char *header, 
     if (st == VBI_OK && n < 0)
         st = vbi_fail(err, errsz, VBI_ERR_IO, "error reading '%s'", p->journal_path);
     free(line);
-    fclose(f);
-    if (st == VBI_OK && truncate(p->journal_path, good_end) != 0)
+    /* the descriptor, not the name: the file that was read is the one cut */
+    if (st == VBI_OK && (fflush(f) != 0 || ftruncate(fileno(f), good_end) != 0 ||
+                         fseek(f, 0, SEEK_END) != 0))
         st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot cut the torn line of '%s': %s",
                       p->journal_path, strerror(errno));
     if (st == VBI_OK && rows > p->shard_runs)
@@ -289,21 +290,15 @@ static vbi_status resume_journal(pool *p, const char *meta, const char *header, 
 static vbi_status open_journal(pool *p, const char *meta, const char *header, long *resumed,
                                char *err, size_t errsz)
 {
-    vbi_status st = VBI_OK;
     *resumed = 0;
-    if (file_exists(p->journal_path)) {
-        st = resume_journal(p, meta, header, err, errsz);
+    bool existed;
+    vbi_status st = vbi_append_open(p->journal_path, &p->journal, &existed, err, errsz);
+    if (st == VBI_OK && existed) {
+        st = resume_journal(p, p->journal, meta, header, err, errsz);
         *resumed = p->tr.rows;
-        if (st == VBI_OK) p->journal = fopen(p->journal_path, "ab");
-    } else {
-        p->journal = fopen(p->journal_path, "wb");
-        if (p->journal && (fputs(meta, p->journal) == EOF || fputs(header, p->journal) == EOF ||
-                           fflush(p->journal) != 0))
-            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s'", p->journal_path);
-    }
-    if (st == VBI_OK && !p->journal)
-        st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s': %s", p->journal_path,
-                      strerror(errno));
+    } else if (st == VBI_OK && (fputs(meta, p->journal) == EOF ||
+                                fputs(header, p->journal) == EOF || fflush(p->journal) != 0))
+        st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s'", p->journal_path);
     return st;
 }
 
