@@ -5,7 +5,8 @@
  * NAME_1.png, NAME_2.png, ... (as VTK keeps alternates for platforms that
  * draw a little differently): a match with any one passes. A baseline with
  * no actual image is "missing", an actual image with no baseline "extra";
- * both fail. The run writes, under out_dir:
+ * both fail. Two directories with no PNG at all are an error (nothing was
+ * compared) unless allow_empty. The run writes, under out_dir:
  *
  *     index.html   summary table, then each image's baseline, actual and
  *                  diff side by side with a swipe slider; one file, inline
@@ -56,7 +57,8 @@ typedef struct vbi_regress_options {
     const char *baseline_dir, *actual_dir, *out_dir;
     vbi_imgdiff_options diff;
     vbi_imgdiff_limits limits;
-    bool update; /* copy failing and extra actual images over the baselines */
+    bool update;      /* copy failing and extra actual images over the baselines */
+    bool allow_empty; /* two directories without any PNG pass instead of failing */
 } vbi_regress_options;
 
 /* The whole run: items sorted by name, and the counts of each outcome. */
@@ -67,12 +69,14 @@ typedef struct vbi_regress_report {
     char html_path[1100], junit_path[1100];
 } vbi_regress_report;
 
-/* Default imgdiff options and limits, update off, no directories. */
+/* Default imgdiff options and limits, update off, empty directories an
+ * error, no directories. */
 void vbi_regress_defaults(vbi_regress_options *o);
 
 /* Compares the directories and writes the report (see the top of this file).
  * Failing images are results, not errors: the status is not VBI_OK only when
- * a directory cannot be listed or the report cannot be written. Free rep with
+ * a directory cannot be listed, neither holds a PNG (VBI_ERR_INPUT, nothing
+ * written, unless allow_empty) or the report cannot be written. Free rep with
  * vbi_regress_report_free, whatever the status. */
 vbi_status vbi_regress_run(const vbi_regress_options *o, vbi_regress_report *rep, char *err,
                            size_t errsz);

@@ -33,7 +33,8 @@ static const char imgdiff_usage[] =
 
 static const char regress_usage[] =
     "usage: vbi regress BASELINE_DIR ACTUAL_DIR -o DIR [--threshold T] [--count-aa]\n"
-    "                   [--max-diff-pixels N] [--max-diff-ratio R] [--update] [--quiet]\n"
+    "                   [--max-diff-pixels N] [--max-diff-ratio R] [--update] [--allow-empty]\n"
+    "                   [--quiet]\n"
     "  Compares every PNG of ACTUAL_DIR with the baseline of the same name, or with\n"
     "  an alternate NAME_1.png, NAME_2.png, ... (a match with any one passes), using\n"
     "  imgdiff's comparison and options. Baselines without an actual image and\n"
@@ -42,15 +43,17 @@ static const char regress_usage[] =
     "  DIR/junit.xml and DIR/diff/NAME.png.\n"
     "  --update   copy failing and new actual images over the baselines (NAME.png);\n"
     "             passing images are left alone; missing ones are listed, not deleted\n"
+    "  --allow-empty  pass when neither directory holds a PNG (else an error)\n"
     "  Exit status: 0 all pass (or updated), 1 some image differs, is missing or\n"
-    "  extra, 2 error (unreadable file, different sizes, unlistable directory).\n";
+    "  extra, 2 error (unreadable file, different sizes, unlistable directory,\n"
+    "  no image in either directory).\n";
 
 /* The options both commands share. */
 typedef struct diff_args {
     vbi_imgdiff_options diff;
     vbi_imgdiff_limits limits;
     const char *diff_path, *out_dir;
-    bool json, quiet, update;
+    bool json, quiet, update, allow_empty;
     const char *pos[2];
     int n_pos;
 } diff_args;
@@ -102,6 +105,7 @@ static bool flag_option(diff_args *a, const char *opt, bool regress)
     else if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0) a->quiet = true;
     else if (!regress && strcmp(opt, "--json") == 0) a->json = true;
     else if (regress && strcmp(opt, "--update") == 0) a->update = true;
+    else if (regress && strcmp(opt, "--allow-empty") == 0) a->allow_empty = true;
     else return false;
     return true;
 }
@@ -257,6 +261,7 @@ int cmd_regress(int argc, char **argv)
     o.diff = a.diff;
     o.limits = a.limits;
     o.update = a.update;
+    o.allow_empty = a.allow_empty;
     char err[VBI_ERRMSG_SIZE];
     vbi_regress_report rep;
     vbi_status st = vbi_regress_run(&o, &rep, err, sizeof err);

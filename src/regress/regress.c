@@ -257,6 +257,11 @@ vbi_status vbi_regress_run(const vbi_regress_options *o, vbi_regress_report *rep
     name_list base, act = {0};
     vbi_status st = list_pngs(o->baseline_dir, &base, err, errsz);
     if (!st) st = list_pngs(o->actual_dir, &act, err, errsz);
+    /* a mistyped or never-filled directory would otherwise pass silently */
+    if (!st && base.n == 0 && act.n == 0 && !o->allow_empty)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT,
+                      "no PNG image in '%s' nor in '%s': nothing to compare (--allow-empty accepts that)",
+                      o->baseline_dir, o->actual_dir);
     if (!st) st = vbi_make_dirs(o->out_dir, err, errsz);
     if (!st) st = compare_all(o, &base, &act, rep, err, errsz);
     free(base.names);

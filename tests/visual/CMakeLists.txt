@@ -103,7 +103,8 @@ target_compile_definitions(visual_test_imgdiff PRIVATE VBI_TEST_OUT="${CMAKE_CUR
 add_test(NAME imgdiff_library COMMAND visual_test_imgdiff)
 set_tests_properties(imgdiff_library PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 foreach(mode identical one_pixel antialiasing sizes unreadable huge json diff_image options
-             regress_alternate regress_missing regress_extra regress_update regress_escape)
+             regress_alternate regress_missing regress_extra regress_update regress_escape
+             regress_empty)
   add_test(NAME imgdiff_cli_${mode}
            COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DPERTURB=$<TARGET_FILE:visual_perturb>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} -DMODE=${mode}
