@@ -1,4 +1,5 @@
 /* Files that appear only when complete (vbi/io.h), in a scratch folder. */
+#include <dirent.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,6 +40,19 @@ static const char *content(const char *path)
     return buf;
 }
 
+/* Files in the scratch folder whose names end in ".partial". */
+static int partial_files(void)
+{
+    int n = 0;
+    DIR *d = opendir(dir);
+    for (struct dirent *e; d && (e = readdir(d));) {
+        size_t len = strlen(e->d_name);
+        n += len > 8 && strcmp(e->d_name + len - 8, ".partial") == 0;
+    }
+    if (d) closedir(d);
+    return n;
+}
+
 static void write_plain(const char *path, const char *text)
 {
     FILE *f = fopen(path, "wb");
@@ -48,30 +62,36 @@ static void write_plain(const char *path, const char *text)
 static void commit_and_abandon(void)
 {
     char err[VBI_ERRMSG_SIZE];
-    const char *path = at("out.csv"), *partial = at("out.csv.partial");
+    const char *path = at("out.csv");
     write_plain(path, "old\n");
 
     vbi_atomic_file af;
     CHECK(vbi_atomic_open(&af, path, err, sizeof err) == VBI_OK, "open: %s", err);
+    char partial[sizeof af.partial_path];
+    snprintf(partial, sizeof partial, "%s", af.partial_path);
     fputs("new\n", af.f);
     fflush(af.f);
-    CHECK(exists(partial), "the .partial file holds the writing");
+    size_t len = strlen(partial);
+    CHECK(strncmp(partial, path, strlen(path)) == 0 && len > 8 && strcmp(partial + len - 8, ".partial") == 0,
+          "the writing goes to OUTPUT...partial: %s", partial);
+    CHECK(exists(partial) && partial_files() == 1, "one .partial file holds the writing");
     CHECK(strcmp(content(path), "old\n") == 0, "the old file stays whole while writing: '%s'", content(path));
     CHECK(vbi_atomic_commit(&af, err, sizeof err) == VBI_OK, "commit: %s", err);
-    CHECK(!exists(partial), "no .partial after the commit");
+    CHECK(partial_files() == 0, "no .partial after the commit");
     CHECK(strcmp(content(path), "new\n") == 0, "committed: '%s'", content(path));
     CHECK(vbi_atomic_commit(&af, err, sizeof err) == VBI_ERR_IO, "a second commit fails");
 
     CHECK(vbi_atomic_open(&af, path, err, sizeof err) == VBI_OK, "open again: %s", err);
     fputs("half", af.f);
     vbi_atomic_abandon(&af);
-    CHECK(!exists(partial), "abandon removes the .partial file");
+    CHECK(partial_files() == 0, "abandon removes the .partial file");
     CHECK(strcmp(content(path), "new\n") == 0, "abandon leaves the file before it: '%s'", content(path));
     vbi_atomic_abandon(&af); /* twice is harmless */
 
     /* a folder that does not exist: an I/O error naming the .partial file */
-    CHECK(vbi_atomic_open(&af, at("missing/x.csv"), err, sizeof err) == VBI_ERR_IO && strstr(err, "x.csv.partial"),
+    CHECK(vbi_atomic_open(&af, at("missing/x.csv"), err, sizeof err) == VBI_ERR_IO,
           "open in a missing folder: %s", err);
+    CHECK(strstr(err, "x.csv") && strstr(err, ".partial"), "the message names the .partial file: %s", err);
     /* a path too long for the struct is refused, not cut */
     char longpath[1100];
     memset(longpath, 'a', sizeof longpath - 1);
@@ -84,7 +104,22 @@ static void text_file(void)
     char err[VBI_ERRMSG_SIZE];
     CHECK(vbi_write_text_file(at("t.txt"), "one line", err, sizeof err) == VBI_OK, "%s", err);
     CHECK(strcmp(content(at("t.txt")), "one line\n") == 0, "text and a newline: '%s'", content(at("t.txt")));
-    CHECK(!exists(at("t.txt.partial")), "no .partial left");
+    CHECK(partial_files() == 0, "no .partial left");
+}
+
+/* A link at the output's name is replaced by the file, not written through. */
+static void link_replaced(void)
+{
+    char err[VBI_ERRMSG_SIZE];
+    write_plain(at("victim"), "keep\n");
+    CHECK(symlink(at("victim"), at("linked.csv")) == 0, "symlink: %s", strerror(errno));
+    CHECK(vbi_write_text_file(at("linked.csv"), "out", err, sizeof err) == VBI_OK, "%s", err);
+    struct stat st;
+    CHECK(lstat(at("linked.csv"), &st) == 0 && S_ISREG(st.st_mode), "the output is a file now, not a link");
+    CHECK(strcmp(content(at("victim")), "keep\n") == 0, "the file behind the link is untouched: '%s'",
+          content(at("victim")));
+    remove(at("linked.csv"));
+    remove(at("victim"));
 }
 
 static void remove_output(void)
@@ -136,6 +171,7 @@ int main(int argc, char **argv)
     if (!mkdtemp(dir)) { perror("mkdtemp"); return 2; }
     commit_and_abandon();
     text_file();
+    link_replaced();
     remove_output();
     dirs_and_paths();
     remove(at("out.csv"));
