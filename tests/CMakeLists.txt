@@ -15,6 +15,7 @@ endforeach()
 
 vbi_test(test_moving_force)
 vbi_test(test_crossing)
+vbi_test(test_daf)
 vbi_test(test_case_file)
 vbi_test(test_history)
 vbi_test(test_road)

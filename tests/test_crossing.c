@@ -99,7 +99,8 @@ static void braking_to_a_stop_on_the_span(void)
     CHECK(kinematics_ok, "braking: speed, position and acceleration follow MODEL.md, v = 0 after the stop");
     CHECK(continuous, "braking: deflection continuous across t_stop");
     /* parked afterwards, the beam vibrates about the static deflection of the parked vehicle */
-    CHECK(r.w_mid_max > 0.0 && isfinite(r.daf), "braking: finite peak and DAF");
+    CHECK(r.w_mid_max > 0.0 && isfinite(r.w_static_max), "braking: finite peak and reference");
+    CHECK(isnan(r.daf), "braking: stops at 50 m, before the static peak: DAF n/a (test_daf.c)");
     free(rec);
 }
 

@@ -229,4 +229,22 @@ void vbi_wheel_states(const vbi_model *m, const vbi_segment *seg, double t, cons
  * independently, over the run's times. */
 double vbi_static_midspan_max(const vbi_model *m);
 
+/* The same reference and where it is reached. */
+typedef struct vbi_static_peak {
+    double w;       /* vbi_static_midspan_max, m */
+    /* the lead vehicle's front wheel position (x, m) where the vehicle or
+     * convoy first reaches w along its travel; NAN with vehicles moving
+     * independently (the reference is then over the run's own times) */
+    double x_front;
+} vbi_static_peak;
+
+vbi_static_peak vbi_static_midspan_peak(const vbi_model *m);
+
+/* Whether a DAF against peak means something for a run of model m: not when
+ * the run stops (or ends) before the vehicle reaches the static peak
+ * position, since the reference is the full crossing's (MODEL.md) and the
+ * run never saw it. If not, why says so, e.g. "front wheel stops at x =
+ * 33.33 m, before the static peak position x = 51.84 m"; else it is "". */
+bool vbi_daf_defined(const vbi_model *m, const vbi_static_peak *peak, char *why, size_t whysz);
+
 #endif

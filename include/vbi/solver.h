@@ -50,6 +50,8 @@ typedef struct vbi_sampler {
     void *user;
 } vbi_sampler;
 
+enum { VBI_DAF_REASON_SIZE = 128 };
+
 typedef struct vbi_run_result {
     double t_end;
     double t_stop;             /* NAN if the vehicle does not stop within the run */
@@ -62,7 +64,10 @@ typedef struct vbi_run_result {
     double wheel_force_min[VBI_MAX_WHEELS], t_wheel_force_min[VBI_MAX_WHEELS];
     double t_lift_off[VBI_MAX_WHEELS]; /* first step with a negative contact force; NAN if none */
     double w_static_max;       /* vbi_static_midspan_max */
-    double daf;                /* w_mid_max / w_static_max */
+    /* w_mid_max / w_static_max, or NAN where it means nothing: then
+     * daf_na_reason says why (vbi_daf_defined), else it is "" */
+    double daf;
+    char daf_na_reason[VBI_DAF_REASON_SIZE];
     long steps, rhs_evals, error_test_failures, segments;
     long jacobian_evals;       /* BDF only */
     double wall_time;          /* s, of the integration and sampling */

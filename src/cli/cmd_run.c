@@ -23,8 +23,10 @@ static void print_summary(const vbi_case *c, const vbi_model *m, const vbi_run_r
     printf("  natural frequencies:");
     for (int n = 0; n < m->modes && n < 5; n++) printf(" %.4g", m->omega[n] / (2.0 * M_PI));
     printf("%s Hz\n", m->modes > 5 ? " ..." : "");
-    printf("  peak mid-span deflection %.6g mm at t = %.6g s (static %.6g mm, DAF %.5f)\n",
-           1e3 * r->w_mid_max, r->t_at_max, 1e3 * r->w_static_max, r->daf);
+    printf("  peak mid-span deflection %.6g mm at t = %.6g s (static %.6g mm", 1e3 * r->w_mid_max,
+           r->t_at_max, 1e3 * r->w_static_max);
+    if (isfinite(r->daf)) printf(", DAF %.5f)\n", r->daf);
+    else printf(")\n  DAF n/a (%s)\n", r->daf_na_reason[0] ? r->daf_na_reason : "no static deflection");
     if (isfinite(r->t_stop)) printf("  vehicle stops at t = %.6g s\n", r->t_stop);
     printf("  minimum contact force:");
     for (int w = 0; w < m->n_wheels && w < 8; w++)

@@ -1,6 +1,7 @@
 /* MODEL.md's static reference for the DAF: the largest mid-span deflection of
  * the exact Euler-Bernoulli influence line under the static wheel loads. */
 #include <math.h>
+#include <stdio.h>
 
 #include "model/motion.h"
 #include "vbi/model.h"
@@ -60,8 +61,9 @@ static double curve_at(const static_curve *c, double x)
     return c->shift ? group_midspan(c->m, c->shift, x) : midspan_at(c->m, x);
 }
 
-/* Golden-section search for the curve's maximum on [a, b], to width tol. */
-static double golden_max(const static_curve *cv, double a, double b, double tol)
+/* Golden-section search for the curve's maximum on [a, b], to width tol;
+ * *at gets its abscissa. */
+static double golden_max(const static_curve *cv, double a, double b, double tol, double *at)
 {
     const double r = 0.5 * (sqrt(5.0) - 1.0);
     double c = b - r * (b - a), d = a + r * (b - a);
@@ -70,17 +72,31 @@ static double golden_max(const static_curve *cv, double a, double b, double tol)
         if (fc > fd) { b = d; d = c; fd = fc; c = b - r * (b - a); fc = curve_at(cv, c); }
         else { a = c; c = d; fc = fd; d = a + r * (b - a); fd = curve_at(cv, d); }
     }
-    return curve_at(cv, 0.5 * (a + b));
+    *at = 0.5 * (a + b);
+    return curve_at(cv, *at);
 }
 
-static double group_max(const vbi_model *m)
+/* The largest value so far and where the group first reaches it: of equal
+ * maxima (to rounding; two identical trucks far apart give two) the one met
+ * first along the direction of travel, so that a run which stops between
+ * them has seen the reference. */
+static void keep_peak(vbi_static_peak *p, double f, double x, int direction)
+{
+    const double tie = 1e-12 * p->w;
+    if (f > p->w + tie || (f >= p->w - tie && direction * (x - p->x_front) < 0.0)) p->x_front = x;
+    if (f > p->w) p->w = f;
+}
+
+static vbi_static_peak group_peak(const vbi_model *m)
 {
     /* The curve is a cubic between kinks (a wheel at a support or at
      * mid-span), so its values there, then a scan of each stretch with a
      * golden-section refinement of every local maximum, find its maximum. */
-    double shift[VBI_MAX_WHEELS], lo = INFINITY, hi = -INFINITY, best = 0.0;
+    double shift[VBI_MAX_WHEELS], lo = INFINITY, hi = -INFINITY;
     const double L = m->span;
-    double lead_front = m->vehicle[0].direction * m->vehicle[0].phase[0].x0;
+    const int direction = m->vehicle[0].direction;
+    double lead_front = direction * m->vehicle[0].phase[0].x0;
+    vbi_static_peak best = {0.0, NAN};
     for (int w = 0; w < m->n_wheels; w++) {
         const vbi_wheel *wh = &m->wheel[w];
         const vbi_model_vehicle *veh = &m->vehicle[wh->vehicle];
@@ -89,7 +105,10 @@ static double group_max(const vbi_model *m)
         hi = fmax(hi, L - shift[w]);
     }
     for (int w = 0; w < m->n_wheels; w++)
-        for (int k = 0; k < 3; k++) best = fmax(best, group_midspan(m, shift, 0.5 * k * L - shift[w]));
+        for (int k = 0; k < 3; k++) {
+            double x = 0.5 * k * L - shift[w];
+            keep_peak(&best, group_midspan(m, shift, x), x, direction);
+        }
     const static_curve curve = {m, shift};
     const int scan = 256 * m->n_wheels;
     const double h = (hi - lo) / scan;
@@ -97,7 +116,9 @@ static double group_max(const vbi_model *m)
         double x = lo + h * i;
         double f = group_midspan(m, shift, x);
         double left = group_midspan(m, shift, x - h), right = group_midspan(m, shift, x + h);
-        if (is_peak(f, left, right)) best = fmax(best, golden_max(&curve, x - h, x + h, 1e-13 * L));
+        if (!is_peak(f, left, right)) continue;
+        double at, top = golden_max(&curve, x - h, x + h, 1e-13 * L, &at);
+        keep_peak(&best, top, at, direction);
     }
     return best;
 }
@@ -114,8 +135,9 @@ static double time_max(const vbi_model *m)
         double t = h * i, f = midspan_at(m, t);
         best = fmax(best, f);
         if (!is_peak(f, midspan_at(m, t - h), midspan_at(m, t + h))) continue;
+        double at;
         best = fmax(best, golden_max(&curve, fmax(0.0, t - h), fmin(m->t_end, t + h),
-                                     1e-12 * fmax(1.0, m->t_end)));
+                                     1e-12 * fmax(1.0, m->t_end), &at));
     }
     return best;
 }
@@ -136,7 +158,28 @@ static bool moves_as_group(const vbi_model *m)
     return true;
 }
 
+vbi_static_peak vbi_static_midspan_peak(const vbi_model *m)
+{
+    if (moves_as_group(m)) return group_peak(m);
+    return (vbi_static_peak){time_max(m), NAN};
+}
+
 double vbi_static_midspan_max(const vbi_model *m)
 {
-    return moves_as_group(m) ? group_max(m) : time_max(m);
+    return vbi_static_midspan_peak(m).w;
+}
+
+bool vbi_daf_defined(const vbi_model *m, const vbi_static_peak *peak, char *why, size_t whysz)
+{
+    if (whysz) why[0] = '\0';
+    if (isnan(peak->x_front)) return true; /* over the run's own times: always seen */
+    const vbi_model_vehicle *lead = &m->vehicle[0];
+    double x_end, speed, accel;
+    vbi_vehicle_motion_at(m, 0, m->t_end, &x_end, &speed, &accel);
+    /* travel is monotonic, so the run has met the peak position iff it ends
+     * past it; the tolerance forgives the golden section's last digits */
+    if (lead->direction * (x_end - peak->x_front) >= -1e-9 * m->span) return true;
+    snprintf(why, whysz, "front wheel %s at x = %.4g m, before the static peak position x = %.4g m",
+             lead->t_stop <= m->t_end ? "stops" : "ends", x_end, peak->x_front);
+    return false;
 }

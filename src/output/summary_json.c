@@ -85,6 +85,8 @@ static cJSON *build_summary(const vbi_case *c, const vbi_model *m, const vbi_run
     cJSON_AddItemToObject(root, "f1_hz", number_or_null(m->omega[0] / (2.0 * M_PI)));
     cJSON_AddItemToObject(root, "w_static_max", number_or_null(r->w_static_max));
     cJSON_AddItemToObject(root, "daf", number_or_null(r->daf));
+    /* only where the DAF is null for a reason: other runs' files keep their keys */
+    if (r->daf_na_reason[0]) cJSON_AddStringToObject(root, "daf_na_reason", r->daf_na_reason);
     cJSON_AddItemToObject(root, "static_axle_load",
                           axle_pair(m->wheel[m->lead_wheel[VBI_REAR]].static_load,
                                     m->wheel[m->lead_wheel[VBI_FRONT]].static_load));

@@ -329,8 +329,12 @@ vbi_status vbi_simulate(const vbi_model *m, const vbi_solver_settings *settings,
             result->t_contact_force_min[i] = result->t_wheel_force_min[m->lead_wheel[i]];
         }
         for (int w = 0; w < m->n_wheels; w++) result->lift_off |= result->wheel_force_min[w] < 0.0;
-        result->w_static_max = vbi_static_midspan_max(m);
-        result->daf = result->w_static_max > 0.0 ? result->w_mid_max / result->w_static_max : NAN;
+        vbi_static_peak peak = vbi_static_midspan_peak(m);
+        result->w_static_max = peak.w;
+        result->daf = peak.w > 0.0 && vbi_daf_defined(m, &peak, result->daf_na_reason,
+                                                      sizeof result->daf_na_reason)
+                          ? result->w_mid_max / peak.w
+                          : NAN;
     } else if (run.mem) {
         collect_statistics(&run);
     }

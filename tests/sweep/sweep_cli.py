@@ -64,11 +64,14 @@ if mode == 'vs_run':
         pairs = [('w_mid_max', s['w_mid_max']), ('daf', s['daf']), ('t_at_max', s['t_at_max']),
                  ('P_min_rear', s['P_min']['rear']), ('P_min_front', s['P_min']['front'])]
         for col, want in pairs:
+            if col == 'daf' and want is None:  # a run that stops before the static peak
+                check(r[col] == 'nan' and s.get('daf_na_reason'), f'run {k} daf n/a: sweep {r[col]}')
+                continue
             check(close(float(r[col]), want), f'run {k} {col}: sweep {r[col]}, vbi run {want}')
         check(int(r['lift_off']) == int(s['lift_off']), f'run {k} lift_off')
         check(r['status'] == 'ok', f'run {k} status {r["status"]}')
     summ = json.load(open(os.path.join(d, 'summary.json')))
-    worst = max(rs, key=lambda r: float(r['daf']))
+    worst = max((r for r in rs if r['daf'] != 'nan'), key=lambda r: float(r['daf']))
     check(summ['runs'] == 12 and summ['rows'] == 12 and summ['failed'] == 0, f'summary counts {summ}')
     check(summ['worst']['run'] == int(worst['run']), 'summary worst run is the largest daf')
     check(close(summ['worst']['daf'], float(worst['daf'])), 'summary worst daf')
