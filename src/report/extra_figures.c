@@ -26,6 +26,7 @@ static vbi_status add_extra(report_extras *e, report_extra **out, char *err, siz
 
 void report_extras_free(report_extras *e)
 {
+    for (int i = 0; i < e->n; i++) report_png_free(&e->fig[i].png);
     free(e->fig);
     e->fig = NULL;
     e->n = 0;
@@ -34,9 +35,7 @@ void report_extras_free(report_extras *e)
 static vbi_status write_png(vbi_figure_renderer *fr, const vbi_figure *f, const vbi_study *s, const char *build,
                             report_extra *x, char *err, size_t errsz)
 {
-    char path[VBI_PATH_SIZE * 2];
-    vbi_status st = vbi_join_path(path, sizeof path, build, x->file, err, errsz);
-    if (!st) st = vbi_figure_write_png(fr, f, path, &x->layout, err, errsz);
+    vbi_status st = report_png_draw(fr, f, build, x->file, &x->layout, &x->png, err, errsz);
     if (st && st != VBI_ERR_MEMORY) {
         char why[VBI_ERRMSG_SIZE];
         snprintf(why, sizeof why, "%s", err);

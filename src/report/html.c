@@ -115,19 +115,14 @@ static size_t b64_size(size_t n)
     return (n + 2) / 3 * 4;
 }
 
-static vbi_status read_bytes(const char *path, unsigned char **out, size_t *n, char *err, size_t errsz)
+/* A figure's PNG as an <img> with a data URI, at its size in CSS pixels. */
+static void png_img(FILE *f, const report_png *png, const vbi_figure_layout *l, int scale, const char *alt)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read %s", path);
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    *out = malloc(len > 0 ? (size_t)len : 1);
-    if (!*out) { fclose(f); return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory reading %s", path); }
-    *n = len > 0 ? fread(*out, 1, (size_t)len, f) : 0;
-    fclose(f);
-    if ((long)*n != len) { free(*out); return vbi_fail(err, errsz, VBI_ERR_IO, "short read of %s", path); }
-    return VBI_OK;
+    fputs("<img src=\"data:image/png;base64,", f);
+    b64(f, png->bytes, png->size);
+    fprintf(f, "\" width=\"%d\" height=\"%d\" alt=\"", l->width / scale, l->height / scale);
+    esc(f, alt);
+    fputs("\">", f);
 }
 
 /* A number with a true minus sign, as the figures print them. */
@@ -412,28 +407,8 @@ static void reference_table(FILE *f, const report_doc *d, int i)
     if (ref->comment) { esc(f, ref->comment); fputs("</div>\n", f); }
 }
 
-/* A figure from the build folder's figures/, as a data URI. */
-static vbi_status embed_png(FILE *f, const report_doc *d, const char *file, const vbi_figure_layout *l, int scale,
-                            const char *alt, char *err, size_t errsz)
-{
-    char path[VBI_PATH_SIZE + 128];
-    unsigned char *png = NULL;
-    size_t n = 0;
-    vbi_status st = vbi_join_path(path, sizeof path, d->build_dir, file, err, errsz);
-    if (!st) st = read_bytes(path, &png, &n, err, errsz);
-    if (st) return st;
-    fputs("<img src=\"data:image/png;base64,", f);
-    b64(f, png, n);
-    free(png);
-    fprintf(f, "\" width=\"%d\" height=\"%d\" alt=\"", l->width / scale, l->height / scale);
-    esc(f, alt);
-    fputs("\">", f);
-    return VBI_OK;
-}
-
 /* The study's extra figures of one kind (extra_figures.c), with captions. */
-static vbi_status extra_figures(FILE *f, const report_doc *d, int i, report_extra_kind kind, char *err,
-                                size_t errsz)
+static void extra_figures(FILE *f, const report_doc *d, int i, report_extra_kind kind)
 {
     static const char *const alt[] = {"difference from the reference", "road profile", "contact forces"};
     const vbi_study *s = &d->studies[i];
@@ -450,8 +425,7 @@ static vbi_status extra_figures(FILE *f, const report_doc *d, int i, report_extr
         fputs("<figure data-figure=\"", f);
         esc(f, x->id);
         fputs("\">", f);
-        vbi_status st = embed_png(f, d, x->file, &x->layout, s->base.figure.scale, alt[x->kind], err, errsz);
-        if (st) return st;
+        png_img(f, &x->png, &x->layout, s->base.figure.scale, alt[x->kind]);
         if (x->kind == REPORT_EXTRA_DIFFERENCE) {
             int pairs = s->n_runs * s->reference->n_columns;
             fputs("<figcaption>Our mid-span deflection minus each reference column, in % of the column's largest "
@@ -480,27 +454,21 @@ static vbi_status extra_figures(FILE *f, const report_doc *d, int i, report_extr
         fputs("</a>.</figcaption></figure>\n", f);
     }
     if (wheels) wheel_table(f, s);
-    return VBI_OK;
 }
 
-static vbi_status reference_section(FILE *f, const report_doc *d, int i, char *err, size_t errsz)
+static void reference_section(FILE *f, const report_doc *d, int i)
 {
     fprintf(f, "<h4 id=\"reference-%s\">Against the reference</h4>\n", d->studies[i].id);
-    vbi_status st = extra_figures(f, d, i, REPORT_EXTRA_DIFFERENCE, err, errsz);
-    if (!st) reference_table(f, d, i);
-    return st;
+    extra_figures(f, d, i, REPORT_EXTRA_DIFFERENCE);
+    reference_table(f, d, i);
 }
 
-static void figure_img(FILE *f, const report_doc *d, int i, const unsigned char *png, size_t n)
+/* Study i's deflection figure. */
+static void figure_img(FILE *f, const report_doc *d, int i)
 {
     const vbi_study *s = &d->studies[i];
-    int scale = s->base.figure.scale;
-    fprintf(f, "<img src=\"data:image/png;base64,");
-    b64(f, png, n);
-    fprintf(f, "\" width=\"%d\" height=\"%d\" alt=\"", d->figures[i].layout.width / scale,
-            d->figures[i].layout.height / scale);
-    esc(f, s->base.study.title[0] ? s->base.study.title : s->base.title);
-    fputs("\">", f);
+    png_img(f, &d->figures[i].png, &d->figures[i].layout, s->base.figure.scale,
+            s->base.study.title[0] ? s->base.study.title : s->base.title);
 }
 
 static void study_caption(FILE *f, const report_doc *d, int i)
@@ -530,48 +498,33 @@ static void study_caption(FILE *f, const report_doc *d, int i)
     fputs("</a>.</figcaption>", f);
 }
 
-static vbi_status studies(FILE *f, const report_doc *d, char *err, size_t errsz)
+static void studies(FILE *f, const report_doc *d)
 {
-    if (d->n_studies == 0) return VBI_OK;
+    if (d->n_studies == 0) return;
     fputs("<h2 id=\"studies\">Studies</h2>\n", f);
     for (int i = 0; i < d->n_studies; i++) {
         const vbi_study *s = &d->studies[i];
-        char path[VBI_PATH_SIZE + 128];
-        vbi_status st = vbi_join_path(path, sizeof path, d->build_dir, d->figures[i].file, err, errsz);
-        unsigned char *png = NULL;
-        size_t n = 0;
-        if (!st) st = read_bytes(path, &png, &n, err, errsz);
-        if (st) return st;
         fprintf(f, "<section id=\"study-%s\">\n<h3>", s->id);
         esc(f, s->base.study.title[0] ? s->base.study.title : s->base.title);
         fputs("</h3>\n", f);
         if (s->description) { fputs("<div class=\"desc\">", f); esc(f, s->description); fputs("</div>\n", f); }
         fprintf(f, "<figure data-figure=\"%s\">", s->id);
-        figure_img(f, d, i, png, n);
-        free(png);
+        figure_img(f, d, i);
         study_caption(f, d, i);
         fputs("</figure>\n", f);
         summary_table(f, s);
-        if (s->reference) st = reference_section(f, d, i, err, errsz);
-        if (!st) st = extra_figures(f, d, i, REPORT_EXTRA_ROAD, err, errsz);
-        if (!st) st = extra_figures(f, d, i, REPORT_EXTRA_WHEELS, err, errsz);
-        if (st) return st;
+        if (s->reference) reference_section(f, d, i);
+        extra_figures(f, d, i, REPORT_EXTRA_ROAD);
+        extra_figures(f, d, i, REPORT_EXTRA_WHEELS);
         fputs("</section>\n", f);
     }
-    return VBI_OK;
 }
 
 /* ---- sweeps ----------------------------------------------------------- */
 
-static vbi_status sweep_figure(FILE *f, const report_doc *d, const report_sweep *s, const char *file,
-                               const vbi_figure_layout *l, const char *kind, const char *alt, char *err, size_t errsz)
+static void sweep_figure(FILE *f, const report_sweep *s, const report_png *png, const vbi_figure_layout *l,
+                         const char *kind, const char *alt)
 {
-    char path[VBI_PATH_SIZE + 128];
-    unsigned char *png = NULL;
-    size_t n = 0;
-    vbi_status st = vbi_join_path(path, sizeof path, d->build_dir, file, err, errsz);
-    if (!st) st = read_bytes(path, &png, &n, err, errsz);
-    if (st) return st;
     int scale = s->scale > 0 ? s->scale : 1;
     /* where the data landed in the PNG's pixels, for readers that overlay or check it */
     fprintf(f, "<figure data-figure=\"%s-%s\" data-area=\"%.2f %.2f %.2f %.2f\" data-range=\"%.9g %.9g %.9g %.9g\"",
@@ -579,13 +532,8 @@ static vbi_status sweep_figure(FILE *f, const report_doc *d, const report_sweep 
     if (l->bar_w > 0)
         fprintf(f, " data-bar=\"%.2f %.2f %.2f %.2f\" data-z=\"%.9g %.9g\"", l->bar_x, l->bar_y, l->bar_w, l->bar_h,
                 l->z_lo, l->z_hi);
-    fputs("><img src=\"data:image/png;base64,", f);
-    b64(f, png, n);
-    free(png);
-    fprintf(f, "\" width=\"%d\" height=\"%d\" alt=\"", l->width / scale, l->height / scale);
-    esc(f, alt);
-    fputs("\">", f);
-    return VBI_OK;
+    fputc('>', f);
+    png_img(f, png, l, scale, alt);
 }
 
 /* Keys, ranges, runs and failures: what the sweep was. */
@@ -638,9 +586,9 @@ static void sweep_worst_table(FILE *f, const report_sweep *s)
     fputs("</table>\n", f);
 }
 
-static vbi_status sweeps(FILE *f, const report_doc *d, char *err, size_t errsz)
+static void sweeps(FILE *f, const report_doc *d)
 {
-    if (d->n_sweeps == 0) return VBI_OK;
+    if (d->n_sweeps == 0) return;
     fputs("<h2 id=\"sweeps\">Sweeps</h2>\n", f);
     for (int i = 0; i < d->n_sweeps; i++) {
         const report_sweep *s = &d->sweeps[i];
@@ -654,18 +602,15 @@ static vbi_status sweeps(FILE *f, const report_doc *d, char *err, size_t errsz)
         esc(f, s->data_file);
         fputs("</a>.</p>\n", f);
         sweep_definition(f, s);
-        vbi_status st = VBI_OK;
         if (s->grid.ny > 1) {
-            st = sweep_figure(f, d, s, s->map_file, &s->map_layout, "daf-map", "DAF map", err, errsz);
-            if (st) return st;
+            sweep_figure(f, s, &s->map_png, &s->map_layout, "daf-map", "DAF map");
             fputs("<figcaption>DAF (peak mid-span deflection over the static peak) over ", f);
             esc(f, s->grid.key_x);
             fputs(" and ", f);
             esc(f, s->grid.key_y);
             fputs(", one cell per run, in viridis; the ring marks the worst case.</figcaption></figure>\n", f);
         }
-        st = sweep_figure(f, d, s, s->curve_file, &s->curve_layout, "daf-speed", "DAF against speed", err, errsz);
-        if (st) return st;
+        sweep_figure(f, s, &s->curve_png, &s->curve_layout, "daf-speed", "DAF against speed");
         fputs("<figcaption>DAF against ", f);
         esc(f, s->grid.key_x);
         if (s->grid.key_y[0]) {
@@ -677,7 +622,6 @@ static vbi_status sweeps(FILE *f, const report_doc *d, char *err, size_t errsz)
         sweep_worst_table(f, s);
         fputs("</section>\n", f);
     }
-    return VBI_OK;
 }
 
 static void claims(FILE *f, const report_doc *d)
@@ -740,8 +684,7 @@ static void cursor_positions(FILE *f, const report_doc *d, int i, long stride)
     vbi_model_free(&m);
 }
 
-static void player(FILE *f, const report_doc *d, int i, long stride, const unsigned char *png, size_t n,
-                   long *embedded)
+static void player(FILE *f, const report_doc *d, int i, long stride, long *embedded)
 {
     const report_animation *a = &d->animations[i];
     const vbi_figure_layout *l = &d->figures[i].layout;
@@ -770,7 +713,7 @@ static void player(FILE *f, const report_doc *d, int i, long stride, const unsig
           "0.5&times;</option><option value=\"1\" selected>1&times;</option><option value=\"2\">2&times;</option>"
           "<option value=\"4\">4&times;</option></select></label><span class=\"readout\"></span></div>\n", f);
     fputs("<div class=\"plotbox\">", f);
-    figure_img(f, d, i, png, n);
+    figure_img(f, d, i);
     fputs("<div class=\"cursor\"></div></div>\n", f);
     cursor_positions(f, d, i, stride);
     fputs("<script type=\"application/json\" class=\"frames\">[", f);
@@ -795,14 +738,7 @@ static vbi_status animations(FILE *f, const report_doc *d, size_t fixed, long *e
     fputs("<h2 id=\"animation\">Animation</h2>\n", f);
     for (int i = 0; i < d->n_studies; i++) {
         if (d->animations[i].n_frames == 0) continue;
-        char path[VBI_PATH_SIZE + 128];
-        unsigned char *png = NULL;
-        size_t n = 0;
-        vbi_status st = vbi_join_path(path, sizeof path, d->build_dir, d->figures[i].file, err, errsz);
-        if (!st) st = read_bytes(path, &png, &n, err, errsz);
-        if (st) return st;
-        player(f, d, i, stride, png, n, embedded);
-        free(png);
+        player(f, d, i, stride, embedded);
     }
     return VBI_OK;
 }
@@ -857,24 +793,11 @@ static size_t fixed_size(const report_doc *d)
 {
     size_t n = TEXT_ALLOWANCE;
     for (int i = 0; i < d->n_studies; i++) {
-        char path[VBI_PATH_SIZE + 128];
-        if (vbi_join_path(path, sizeof path, d->build_dir, d->figures[i].file, NULL, 0)) continue;
-        FILE *f = fopen(path, "rb");
-        if (!f) continue;
-        fseek(f, 0, SEEK_END);
-        long len = ftell(f);
-        fclose(f);
         /* an animated study's figure appears twice: with its study and under the player */
         size_t copies = d->animations[i].n_frames > 0 ? 2 : 1;
-        if (len > 0) n += copies * b64_size((size_t)len);
-        for (int k = 0; k < d->extras[i].n; k++) {
-            if (vbi_join_path(path, sizeof path, d->build_dir, d->extras[i].fig[k].file, NULL, 0)) continue;
-            if (!(f = fopen(path, "rb"))) continue;
-            fseek(f, 0, SEEK_END);
-            len = ftell(f);
-            fclose(f);
-            if (len > 0) n += b64_size((size_t)len);
-        }
+        if (d->figures[i].png.size > 0) n += copies * b64_size(d->figures[i].png.size);
+        for (int k = 0; k < d->extras[i].n; k++)
+            if (d->extras[i].fig[k].png.size > 0) n += b64_size(d->extras[i].fig[k].png.size);
     }
     /* a sweep's figures: at most two PNGs of a few hundred kB */
     n += (size_t)d->n_sweeps * 2 * 1024 * 1024;
@@ -894,10 +817,10 @@ vbi_status report_html_write(const report_doc *d, const char *path, size_t *byte
         parameters(f, d);
         frequencies(f, d);
     }
-    st = studies(f, d, err, errsz);
-    if (!st) st = sweeps(f, d, err, errsz);
-    if (!st && any_claim_tested(d)) claims(f, d);
-    if (!st) st = animations(f, d, fixed_size(d), frames_embedded, err, errsz);
+    studies(f, d);
+    sweeps(f, d);
+    if (any_claim_tested(d)) claims(f, d);
+    st = animations(f, d, fixed_size(d), frames_embedded, err, errsz);
     if (!st) {
         method(f, d);
         fprintf(f, "<script>%s</script>\n</body>\n</html>\n", SCRIPT);

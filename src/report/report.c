@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "common/file_tree.h"
 #include "report/report_internal.h"
 #include "vbi/clock.h"
 #include "vbi/io.h"
@@ -127,62 +128,11 @@ static void unique_ids(vbi_study *s, int n)
 
 /* ---- the build folder ----------------------------------------------------- */
 
-/* Removes a folder the report made (files in it and in its subfolders). A
- * symbolic link is removed as a name only: nothing behind it is touched. */
-static void remove_tree(const char *path)
-{
-    struct stat top;
-    if (lstat(path, &top) != 0) return;
-    if (!S_ISDIR(top.st_mode)) { remove(path); return; }
-    DIR *dir = opendir(path);
-    if (!dir) return;
-    struct dirent *e;
-    char child[VBI_PATH_SIZE * 2];
-    while ((e = readdir(dir))) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
-        snprintf(child, sizeof child, "%s/%s", path, e->d_name);
-        remove_tree(child);
-    }
-    closedir(dir);
-    rmdir(path);
-}
-
-/* Moves build/name to out/name. A folder is merged file by file: the
- * report's files replace their namesakes, anything else already in out/name
- * stays, and nothing is ever deleted there. */
-static vbi_status move_into_place(const char *build, const char *out, const char *name, bool is_dir,
-                                  char *err, size_t errsz)
-{
-    char from[VBI_PATH_SIZE * 2], to[VBI_PATH_SIZE * 2];
-    snprintf(from, sizeof from, "%s/%s", build, name);
-    snprintf(to, sizeof to, "%s/%s", out, name);
-    if (!is_dir) {
-        if (rename(from, to) != 0)
-            return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", to, strerror(errno));
-        return VBI_OK;
-    }
-    vbi_status st = vbi_make_dirs(to, err, errsz);
-    if (st) return st;
-    DIR *dir = opendir(from);
-    if (!dir) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read %s: %s", from, strerror(errno));
-    struct dirent *e;
-    while (st == VBI_OK && (e = readdir(dir))) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
-        char src[VBI_PATH_SIZE * 3], dst[VBI_PATH_SIZE * 3];
-        snprintf(src, sizeof src, "%s/%s", from, e->d_name);
-        snprintf(dst, sizeof dst, "%s/%s", to, e->d_name);
-        if (rename(src, dst) != 0)
-            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", dst, strerror(errno));
-    }
-    closedir(dir);
-    return st;
-}
-
 static vbi_status make_build_dir(const char *out, char *build, size_t buildsz, char *err, size_t errsz)
 {
     vbi_status st = vbi_join_path(build, buildsz, out, BUILD_DIR_NAME, err, errsz);
     if (st) return st;
-    remove_tree(build); /* a crashed earlier report's leftovers */
+    vbi_remove_tree(build); /* a crashed earlier report's leftovers */
     char sub[VBI_PATH_SIZE * 2];
     st = vbi_make_dirs(build, err, errsz);
     if (!st) st = vbi_join_path(sub, sizeof sub, build, "figures", err, errsz);
@@ -318,9 +268,7 @@ static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const
     snprintf(out->file, sizeof out->file, "figures/%s.png", s->id);
     snprintf(out->data_file, sizeof out->data_file, "data/%s.csv", s->id);
     out->time_axis = time_axis;
-    char path[VBI_PATH_SIZE * 2];
-    if (!st) st = vbi_join_path(path, sizeof path, build, out->file, err, errsz);
-    if (!st) st = vbi_figure_write_png(fr, &f, path, &out->layout, err, errsz);
+    if (!st) st = report_png_draw(fr, &f, build, out->file, &out->layout, &out->png, err, errsz);
     if (st && st != VBI_ERR_MEMORY) {
         char why[VBI_ERRMSG_SIZE];
         snprintf(why, sizeof why, "%s", err);
@@ -375,6 +323,7 @@ static void work_free(report_work *w)
     for (int i = 0; w->studies && i < w->n; i++) vbi_study_free(&w->studies[i]);
     for (int i = 0; w->animations && i < w->n; i++) report_animation_free(&w->animations[i]);
     for (int i = 0; w->extras && i < w->n; i++) report_extras_free(&w->extras[i]);
+    for (int i = 0; w->figures && i < w->n; i++) report_png_free(&w->figures[i].png);
     free(w->studies);
     free(w->figures);
     free(w->extras);
@@ -515,7 +464,7 @@ static vbi_status build(report_work *w, const char *input, const char *build_dir
     if (!st) st = make_animations(w, o, stats, err, errsz);
     stats->seconds_animation = vbi_wall_seconds() - t2;
     if (st) return st;
-    report_doc d = {.input = input, .command = o->command, .build_dir = build_dir, .studies = w->studies,
+    report_doc d = {.input = input, .command = o->command, .studies = w->studies,
                     .n_studies = w->n, .figures = w->figures, .extras = w->extras, .animations = w->animations,
                     .sweeps = w->sweeps, .n_sweeps = w->n_sweeps,
                     .max_bytes = o->max_bytes};
@@ -552,10 +501,10 @@ vbi_status vbi_report_write(const char *input, const char *out_dir, const vbi_re
         for (int i = 0; i < w.n; i++) stats->runs += w.studies[i].n_runs;
         st = build(&w, input, build_dir, o, stats, err, errsz);
     }
-    if (!st) st = move_into_place(build_dir, out_dir, "figures", true, err, errsz);
-    if (!st) st = move_into_place(build_dir, out_dir, "data", true, err, errsz);
-    if (!st) st = move_into_place(build_dir, out_dir, "report.html", false, err, errsz);
-    if (have_build) remove_tree(build_dir);
+    if (!st) st = vbi_move_into_place(build_dir, out_dir, "figures", true, err, errsz);
+    if (!st) st = vbi_move_into_place(build_dir, out_dir, "data", true, err, errsz);
+    if (!st) st = vbi_move_into_place(build_dir, out_dir, "report.html", false, err, errsz);
+    if (have_build) vbi_remove_tree(build_dir);
     if (st && !out_existed) rmdir(out_dir); /* only if empty: nothing of ours is left */
     work_free(&w);
     stats->seconds_total = vbi_wall_seconds() - start;

@@ -31,10 +31,25 @@ vbi_status report_animation_make(const vbi_case *c, int threads, report_animatio
                                  size_t errsz);
 void report_animation_free(report_animation *a);
 
+/* A figure's PNG bytes, as drawn into the build folder (figure_file.c). */
+typedef struct report_png {
+    unsigned char *bytes;
+    size_t size;
+} report_png;
+
+/* Draws f into build/file (file relative to the report: "figures/x.png"),
+ * sets *layout to where its data landed, and keeps the PNG's bytes in png
+ * for the HTML writer. */
+vbi_status report_png_draw(vbi_figure_renderer *fr, const vbi_figure *f, const char *build, const char *file,
+                           vbi_figure_layout *layout, report_png *png, char *err, size_t errsz);
+
+void report_png_free(report_png *png);
+
 typedef struct report_figure {
     char file[VBI_STUDY_ID_SIZE + 16]; /* "figures/<id>.png", relative to the report */
     char data_file[VBI_STUDY_ID_SIZE + 16]; /* "data/<id>.csv" */
     vbi_figure_layout layout;
+    report_png png;
     bool time_axis;
 } report_figure;
 
@@ -97,6 +112,7 @@ typedef struct report_extra {
     char file[VBI_STUDY_ID_SIZE + 48];      /* "figures/<figure id>.png" */
     char data_file[VBI_STUDY_ID_SIZE + 48]; /* "data/<id>.road.csv" or "data/<id>.wheels.csv" */
     vbi_figure_layout layout;
+    report_png png;
 } report_extra;
 
 typedef struct report_extras {
@@ -142,6 +158,7 @@ typedef struct report_sweep {
     char map_file[VBI_STUDY_ID_SIZE + 32], curve_file[VBI_STUDY_ID_SIZE + 32];
     char data_file[VBI_STUDY_ID_SIZE + 32];
     vbi_figure_layout map_layout, curve_layout;
+    report_png map_png, curve_png;
     char curve_note[256];           /* which values of key_y the curves show */
 } report_sweep;
 
@@ -175,7 +192,6 @@ const char *report_key_name(const char *key);
 typedef struct report_doc {
     const char *input;       /* as given on the command line */
     const char *command;     /* how the report was made, or NULL */
-    const char *build_dir;   /* where figures/ lies while the report is built */
     vbi_study *studies;
     int n_studies;
     const report_figure *figures;      /* one per study */

@@ -336,6 +336,8 @@ void report_sweep_free(report_sweep *s)
     for (int i = 0; i < s->n_worst; i++) free(s->worst[i]);
     free(s->header);
     free(s->def);
+    report_png_free(&s->map_png);
+    report_png_free(&s->curve_png);
     memset(s, 0, sizeof *s);
 }
 
@@ -377,7 +379,7 @@ static void folded_note(const report_sweep *s, char *out, size_t outsz)
 static vbi_status draw_map(vbi_figure_renderer *fr, report_sweep *s, const char *build, char *err, size_t errsz)
 {
     const vbi_sweep_grid *g = &s->grid;
-    char title[512], xl[128], yl[128], note[256], path[VBI_PATH_SIZE + 128];
+    char title[512], xl[128], yl[128], note[256];
     folded_note(s, note, sizeof note);
     snprintf(title, sizeof title, "DAF over %s and %s%s", report_key_name(g->key_x), report_key_name(g->key_y), note);
     axis_label(g->key_x, xl, sizeof xl);
@@ -388,9 +390,7 @@ static vbi_status draw_map(vbi_figure_renderer *fr, report_sweep *s, const char 
     vbi_figure f = {.title = title, .x_label = xl, .y_label = yl, .x_lo = NAN, .x_hi = NAN, .map = &m};
     figure_size(s, &f);
     snprintf(s->map_file, sizeof s->map_file, "figures/%s-daf-map.png", s->id);
-    vbi_status st = vbi_join_path(path, sizeof path, build, s->map_file, err, errsz);
-    if (!st) st = vbi_figure_write_png(fr, &f, path, &s->map_layout, err, errsz);
-    return st;
+    return report_png_draw(fr, &f, build, s->map_file, &s->map_layout, &s->map_png, err, errsz);
 }
 
 /* Which rows of the grid become curves: all up to the figure's limit, else
@@ -409,7 +409,7 @@ static vbi_status draw_curves(vbi_figure_renderer *fr, report_sweep *s, const ch
 {
     const vbi_sweep_grid *g = &s->grid;
     int rows[VBI_FIGURE_MAX_CURVES], n = pick_rows(g->ny, rows);
-    char labels[VBI_FIGURE_MAX_CURVES][256], title[512], xl[128], note[256], path[VBI_PATH_SIZE + 128];
+    char labels[VBI_FIGURE_MAX_CURVES][256], title[512], xl[128], note[256];
     vbi_figure_curve curves[VBI_FIGURE_MAX_CURVES];
     for (int i = 0; i < n; i++) {
         char v[48];
@@ -435,9 +435,7 @@ static vbi_status draw_curves(vbi_figure_renderer *fr, report_sweep *s, const ch
                     .x_hi = NAN, .y_from_zero = true, .curves = curves, .n_curves = n};
     figure_size(s, &f);
     snprintf(s->curve_file, sizeof s->curve_file, "figures/%s-daf-speed.png", s->id);
-    vbi_status st = vbi_join_path(path, sizeof path, build, s->curve_file, err, errsz);
-    if (!st) st = vbi_figure_write_png(fr, &f, path, &s->curve_layout, err, errsz);
-    return st;
+    return report_png_draw(fr, &f, build, s->curve_file, &s->curve_layout, &s->curve_png, err, errsz);
 }
 
 static vbi_status copy_file(const char *from, const char *to, char *err, size_t errsz)
