@@ -504,8 +504,49 @@ static void default_end_times(void)
     CHECK(m.n_events == 3, "front entry, rear entry, front exit: got %d", m.n_events);
 }
 
+/* Render settings filled by hand are held to the key table's ranges (the
+ * table's own numbers: width 64..7680, height 64..4320, 0 < fps <= 1000). */
+static void render_settings_by_hand(void)
+{
+    vbi_case c;
+    char err[VBI_ERRMSG_SIZE];
+    vbi_case_defaults(&c);
+    CHECK(vbi_render_settings_check(&c.render, err, sizeof err) == VBI_OK, "defaults pass: %s", err);
+    struct { const char *field; double value; bool ok; } cases[] = {
+        {"width", 64, true}, {"width", 63, false}, {"width", 7680, true}, {"width", 7681, false},
+        {"height", 4320, true}, {"height", 4321, false}, {"fps", 1000, true}, {"fps", 1000.5, false},
+        {"fps", 0, false}, {"time_scale", -1, false}, {"exaggeration", NAN, true},
+        {"exaggeration", 0, false}, {"exaggeration", INFINITY, false}, {"backend", 2, true},
+        {"backend", 3, false}, {"antialias", -1, false}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        vbi_render_settings rs = c.render;
+        const char *f = cases[i].field;
+        double v = cases[i].value;
+        if (!strcmp(f, "width")) rs.width = (int)v;
+        else if (!strcmp(f, "height")) rs.height = (int)v;
+        else if (!strcmp(f, "fps")) rs.fps = v;
+        else if (!strcmp(f, "time_scale")) rs.time_scale = v;
+        else if (!strcmp(f, "exaggeration")) rs.exaggeration = v;
+        else if (!strcmp(f, "backend")) rs.backend = (vbi_backend)(int)v;
+        else rs.antialias = (vbi_antialias)(int)v;
+        err[0] = '\0';
+        vbi_status st = vbi_render_settings_check(&rs, err, sizeof err);
+        char key[32];
+        snprintf(key, sizeof key, "render.%s = ", f);
+        if (cases[i].ok) CHECK(st == VBI_OK, "render.%s = %g is allowed: %s", f, v, err);
+        else
+            CHECK(st == VBI_ERR_INPUT && strncmp(err, key, strlen(key)) == 0,
+                  "render.%s = %g is refused, naming the key: '%s'", f, v, err);
+    }
+    vbi_render_settings rs = c.render;
+    rs.backend = (vbi_backend)5;
+    vbi_render_settings_check(&rs, err, sizeof err);
+    CHECK(strstr(err, "auto | osmesa | egl") != NULL, "a bad backend lists the names: %s", err);
+}
+
 int main(void)
 {
+    render_settings_by_hand();
     paper_file_matches_defaults();
     values_and_overrides();
     default_end_times();

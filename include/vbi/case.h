@@ -247,6 +247,11 @@ vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t e
  * where its value came from and what is allowed. */
 vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz);
 
+/* Checks render settings filled by hand (not read from a case, which
+ * vbi_case_validate checks) against the ranges of the render keys:
+ * "render.KEY = VALUE: what is allowed". */
+vbi_status vbi_render_settings_check(const vbi_render_settings *rs, char *err, size_t errsz);
+
 /* Where key "section.key" got its value: "FILE:LINE", "--set" or "default". */
 const char *vbi_case_key_origin(const vbi_case *c, const char *name, char *buf, size_t bufsz);
 

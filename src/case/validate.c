@@ -65,38 +65,75 @@ static void range_text(const key_def *k, char *buf, size_t bufsz)
         snprintf(buf, bufsz, "must be %s%g%s%s", hi, k->hi, *k->unit ? " " : "", k->unit);
 }
 
-/* The range of key idx of vehicle (-1: the case's own). */
-static vbi_status check_range(const vbi_case *c, int vehicle, int idx, char *err, size_t errsz)
+/* Whether the value of key k in field is one the table allows; if not, the
+ * value that is not (as a number) and what is allowed. Case files cannot
+ * give an enum a value outside its names, but a caller filling the struct
+ * by hand can. */
+static bool value_allowed(const key_def *k, const char *field, double *bad, char *allowed, size_t allowedsz)
 {
-    int n;
-    const key_def *k = &case_key_table(&n)[idx];
-    const char *field = case_key_value_field(c, vehicle, idx);
-    if (k->type == KEY_DIRECTION && abs(*(const int *)field) != 1)
-        return fail_number(c, vehicle, idx, *(const int *)field, "must be +x or -x", err, errsz);
-    if (k->range == RANGE_NONE) return VBI_OK;
-    char allowed[128];
-    range_text(k, allowed, sizeof allowed);
+    if (k->type == KEY_DIRECTION && abs(*(const int *)field) != 1) {
+        *bad = *(const int *)field;
+        snprintf(allowed, allowedsz, "must be +x or -x");
+        return false;
+    }
+    if (k->type == KEY_ENUM) {
+        int v = *(const int *)field, count = 0;
+        while (k->names[count]) count++;
+        if (v >= 0 && v < count) return true;
+        char names[256];
+        *bad = v;
+        snprintf(allowed, allowedsz, "must be %s", case_value_expected(k, names, sizeof names));
+        return false;
+    }
+    if (k->range == RANGE_NONE) return true;
+    range_text(k, allowed, allowedsz);
     if (k->type == KEY_LIST) {
         const vbi_output_settings *o =
             (const vbi_output_settings *)(field - offsetof(vbi_output_settings, probes));
         for (int j = 0; j < o->n_probes; j++)
-            if (!in_range(k, o->probes[j]))
-                return fail_number(c, vehicle, idx, o->probes[j], allowed, err, errsz);
-        return VBI_OK;
+            if (!in_range(k, o->probes[j])) { *bad = o->probes[j]; return false; }
+        return true;
     }
     double v;
     switch (k->type) {
     case KEY_DOUBLE: v = *(const double *)field; break;
     case KEY_AUTO_DOUBLE:
         v = *(const double *)field;
-        if (isnan(v)) return VBI_OK; /* auto */
+        if (isnan(v)) return true; /* auto */
         break;
     case KEY_INT: v = *(const int *)field; break;
     case KEY_LONG: v = (double)*(const long *)field; break;
-    default: return VBI_OK;
+    default: return true;
     }
-    if (!isfinite(v)) return fail_number(c, vehicle, idx, v, "must be finite", err, errsz);
-    if (!in_range(k, v)) return fail_number(c, vehicle, idx, v, allowed, err, errsz);
+    *bad = v;
+    if (!isfinite(v)) { snprintf(allowed, allowedsz, "must be finite"); return false; }
+    return in_range(k, v);
+}
+
+/* The range of key idx of vehicle (-1: the case's own). */
+static vbi_status check_range(const vbi_case *c, int vehicle, int idx, char *err, size_t errsz)
+{
+    int n;
+    const key_def *k = &case_key_table(&n)[idx];
+    double bad;
+    char allowed[320];
+    if (value_allowed(k, case_key_value_field(c, vehicle, idx), &bad, allowed, sizeof allowed)) return VBI_OK;
+    return fail_number(c, vehicle, idx, bad, allowed, err, errsz);
+}
+
+vbi_status vbi_render_settings_check(const vbi_render_settings *rs, char *err, size_t errsz)
+{
+    int n;
+    const key_def *table = case_key_table(&n);
+    for (int i = 0; i < n; i++) {
+        const key_def *k = &table[i];
+        if (strcmp(k->section, "render") != 0) continue;
+        const char *field = (const char *)rs + (k->offset - offsetof(vbi_case, render));
+        double bad;
+        char allowed[320];
+        if (!value_allowed(k, field, &bad, allowed, sizeof allowed))
+            return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.%s = %g: %s", k->name, bad, allowed);
+    }
     return VBI_OK;
 }
 

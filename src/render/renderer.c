@@ -19,24 +19,6 @@ static const rgba8 PANEL_EDGE = {200, 204, 210, 255};
 /* m: the close-up shows at least this much vehicle (and 8 m around it) */
 #define CLOSEUP_MIN_LENGTH 3.6
 
-static vbi_status check_settings(const vbi_render_settings *rs, char *err, size_t errsz)
-{
-    if (rs->width < 64 || rs->width > 7680)
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.width must be in [64, 7680] px (got %d)", rs->width);
-    if (rs->height < 64 || rs->height > 4320)
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.height must be in [64, 4320] px (got %d)", rs->height);
-    if (!(rs->fps > 0) || !isfinite(rs->fps))
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.fps must be > 0 (got %g)", rs->fps);
-    if (!(rs->time_scale > 0) || !isfinite(rs->time_scale))
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.time_scale must be > 0 (got %g)", rs->time_scale);
-    if (!isnan(rs->exaggeration) && !(rs->exaggeration > 0 && isfinite(rs->exaggeration)))
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.exaggeration must be auto or > 0 (got %g)",
-                        rs->exaggeration);
-    if (rs->backend != VBI_BACKEND_AUTO && rs->backend != VBI_BACKEND_OSMESA && rs->backend != VBI_BACKEND_EGL)
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "render.backend must be auto, osmesa or egl");
-    return VBI_OK;
-}
-
 /* The renderer's own copy of the model's road grid, so that it outlives the
  * caller's model like the rest of the copy. */
 static vbi_status copy_road(vbi_road *road, char *err, size_t errsz)
@@ -115,7 +97,8 @@ vbi_status vbi_renderer_create(const vbi_render_settings *rs, const vbi_model *m
                                const char *title, vbi_renderer **out, char *err, size_t errsz)
 {
     *out = NULL;
-    vbi_status st = check_settings(rs, err, errsz);
+    /* the key table's ranges, for settings a library caller filled by hand */
+    vbi_status st = vbi_render_settings_check(rs, err, errsz);
     if (st) return st;
     vbi_renderer *r = calloc(1, sizeof *r);
     if (!r) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
