@@ -95,8 +95,8 @@ typedef struct vbi_claim_point {
 
 typedef struct vbi_claim {
     const char *id;        /* "C1" .. "C4" */
-    const char *statement; /* the paper's claim */
-    const char *rule;      /* how the verdict follows from the numbers */
+    char statement[256];   /* the paper's claim (UTF-8) */
+    char rule[640];        /* how the verdict follows from the numbers */
     vbi_verdict verdict;
     char evidence[1536];   /* the numbers used, plain UTF-8 text */
 } vbi_claim;

@@ -12,6 +12,15 @@
 #include "vbi/report.h"
 
 #define MAX_SERIES_POINTS 64
+#define COUNT(a) (int)(sizeof(a) / sizeof((a)[0]))
+
+/* The paper's series, each number typed once: the rules, the statements and
+ * the evidence are printed from these. */
+static const double PAPER_ACCELERATIONS[] = {0, 9, 12, 15, 18}; /* Figs 2-5, m/s^2 (0: the reference) */
+static const double LOW_SPEEDS[] = {10, 20};       /* C1, m/s */
+static const double HIGH_SPEEDS[] = {30, 40};      /* C2 */
+static const double BRAKING_SPEEDS[] = {20, 30, 40}; /* C3 */
+static const double SPEED_ACCELERATIONS[] = {6, -6}; /* C4, m/s^2 */
 
 /* One series: peaks along one parameter with the other held. */
 typedef struct series {
@@ -35,9 +44,8 @@ typedef bool (*point_filter)(double along);
  * series is one figure's curves. */
 static bool paper_acceleration(double a)
 {
-    static const double grid[] = {0, 9, 12, 15, 18};
-    for (size_t i = 0; i < sizeof grid / sizeof grid[0]; i++)
-        if (same(a, grid[i])) return true;
+    for (int i = 0; i < COUNT(PAPER_ACCELERATIONS); i++)
+        if (same(a, PAPER_ACCELERATIONS[i])) return true;
     return false;
 }
 static bool non_positive(double a) { return a <= 0; }
@@ -133,6 +141,19 @@ static void judge_trend(vbi_claim *c, series *ss, int n_series, int dir, const c
     else c->verdict = VBI_VERDICT_FAILS;
 }
 
+/* "10, 20" (sep ", ") or "30 and 40" (sep " and "); fmt "%g" or "%+g". */
+static const char *join(const double *v, int n, const char *fmt, const char *sep, char *buf, size_t bufsz)
+{
+    buf[0] = '\0';
+    for (int i = 0; i < n; i++) {
+        size_t len = strlen(buf);
+        char num[32];
+        snprintf(num, sizeof num, fmt, v[i]);
+        snprintf(buf + len, bufsz - len, "%s%s", i ? sep : "", num);
+    }
+    return buf;
+}
+
 static void judge_c2(vbi_claim *c, const series *high, int n_high, const series *low, int n_low)
 {
     double low_min = INFINITY;
@@ -151,61 +172,84 @@ static void judge_c2(vbi_claim *c, const series *high, int n_high, const series 
         describe(c->evidence, sizeof c->evidence, &high[i], "a", "m/s²", v);
     }
     size_t len = strlen(c->evidence);
+    char lows[64];
     if (isfinite(low_min))
-        snprintf(c->evidence + len, sizeof c->evidence - len, "; smallest spread at v0 = 10, 20 m/s: %.1f %%",
-                 100 * low_min);
+        snprintf(c->evidence + len, sizeof c->evidence - len, "; smallest spread at v0 = %s m/s: %.1f %%",
+                 join(LOW_SPEEDS, COUNT(LOW_SPEEDS), "%g", ", ", lows, sizeof lows), 100 * low_min);
     if (tested == 0) { c->verdict = VBI_VERDICT_UNTESTED; snprintf(c->evidence, sizeof c->evidence, "the report has no runs for this claim"); }
     else if (small == tested) c->verdict = VBI_VERDICT_HOLDS;
     else if (small > 0 || below_low == tested) c->verdict = VBI_VERDICT_PARTLY;
     else c->verdict = VBI_VERDICT_FAILS;
 }
 
+/* The claims' statements and rules, printed from the constants above. */
+static void state_claims(vbi_claim out[VBI_CLAIMS])
+{
+    char acc[64], lows[64], highs[64], highs_and[64], braking[64], speed_acc[64];
+    join(PAPER_ACCELERATIONS, COUNT(PAPER_ACCELERATIONS), "%g", ", ", acc, sizeof acc);
+    join(LOW_SPEEDS, COUNT(LOW_SPEEDS), "%g", ", ", lows, sizeof lows);
+    join(HIGH_SPEEDS, COUNT(HIGH_SPEEDS), "%g", ", ", highs, sizeof highs);
+    join(HIGH_SPEEDS, COUNT(HIGH_SPEEDS), "%g", " and ", highs_and, sizeof highs_and);
+    join(BRAKING_SPEEDS, COUNT(BRAKING_SPEEDS), "%g", ", ", braking, sizeof braking);
+    join(SPEED_ACCELERATIONS, COUNT(SPEED_ACCELERATIONS), "%+g", " and ", speed_acc, sizeof speed_acc);
+    char trend_rule[sizeof out[0].rule];
+    snprintf(trend_rule, sizeof trend_rule,
+             "Peak = the largest mid-span deflection of a run. Along each series the peak must move the "
+             "claimed way at every step by more than %g %% of the series' first peak (smaller steps count "
+             "as no change). Holds: every series does so. Partly: some series does, or moves that way from "
+             "its first to its last point. Does not hold: no series moves that way even overall. "
+             "Series with fewer than two runs are left out.",
+             100 * VBI_CLAIM_TREND_TOL);
+    const char *ids[VBI_CLAIMS] = {"C1", "C2", "C3", "C4"};
+    for (int i = 0; i < VBI_CLAIMS; i++) {
+        out[i].id = ids[i];
+        snprintf(out[i].rule, sizeof out[i].rule, "%s", trend_rule);
+    }
+    snprintf(out[0].statement, sizeof out[0].statement,
+             "At low initial speed (v0 = %s m/s) the mid-span response grows with the acceleration a "
+             "(Figs 2-3; a = %s m/s²).", lows, acc);
+    snprintf(out[1].statement, sizeof out[1].statement,
+             "At v0 = %s m/s the acceleration changes the mid-span response little (Figs 4-5; a = %s m/s²).",
+             highs, acc);
+    snprintf(out[1].rule, sizeof out[1].rule,
+             "Spread = (largest peak - smallest peak) / peak at the smallest a, over a = %s m/s² at one v0. "
+             "Holds: the spread is at most %g %% at both v0 = %s m/s. Partly: at one of them, "
+             "or both spreads are below the smallest spread at v0 = %s m/s (a smaller effect, "
+             "though not a little one). Does not hold: otherwise.",
+             acc, 100 * VBI_CLAIM_SMALL_SPREAD, highs_and, lows);
+    snprintf(out[2].statement, sizeof out[2].statement,
+             "A larger deceleration gives a smaller mid-span deflection (Figs 6-8, v0 = %s m/s; every a ≤ 0 "
+             "of the report).", braking);
+    snprintf(out[3].statement, sizeof out[3].statement,
+             "A higher initial speed gives a larger mid-span deflection (Figs 9-10, a = %s m/s²).", speed_acc);
+}
+
 void vbi_claims_judge(const vbi_claim_point *points, int n, vbi_claim out[VBI_CLAIMS])
 {
-    static const char trend_rule[] =
-        "Peak = the largest mid-span deflection of a run. Along each series the peak must move the "
-        "claimed way at every step by more than 0.1 % of the series' first peak (smaller steps count "
-        "as no change). Holds: every series does so. Partly: some series does, or moves that way from "
-        "its first to its last point. Does not hold: no series moves that way even overall. "
-        "Series with fewer than two runs are left out.";
     memset(out, 0, sizeof(vbi_claim) * VBI_CLAIMS);
-    series low[2], high[2], decel[3], speed[2];
-    const double low_v[2] = {10, 20}, high_v[2] = {30, 40}, decel_v[3] = {20, 30, 40}, acc[2] = {6, -6};
-    for (int i = 0; i < 2; i++) {
-        build_series(points, n, true, low_v[i], paper_acceleration, false, &low[i]);
-        snprintf(low[i].name, sizeof low[i].name, "v0 = %g m/s", low_v[i]);
-        build_series(points, n, true, high_v[i], paper_acceleration, false, &high[i]);
-        snprintf(high[i].name, sizeof high[i].name, "v0 = %g m/s", high_v[i]);
-        build_series(points, n, false, acc[i], any_value, false, &speed[i]);
-        snprintf(speed[i].name, sizeof speed[i].name, "a = %g m/s²", acc[i]);
+    state_claims(out);
+    series low[COUNT(LOW_SPEEDS)], high[COUNT(HIGH_SPEEDS)], decel[COUNT(BRAKING_SPEEDS)],
+        speed[COUNT(SPEED_ACCELERATIONS)];
+    for (int i = 0; i < COUNT(LOW_SPEEDS); i++) {
+        build_series(points, n, true, LOW_SPEEDS[i], paper_acceleration, false, &low[i]);
+        snprintf(low[i].name, sizeof low[i].name, "v0 = %g m/s", LOW_SPEEDS[i]);
     }
-    for (int i = 0; i < 3; i++) {
-        build_series(points, n, true, decel_v[i], non_positive, true, &decel[i]);
-        snprintf(decel[i].name, sizeof decel[i].name, "v0 = %g m/s", decel_v[i]);
+    for (int i = 0; i < COUNT(HIGH_SPEEDS); i++) {
+        build_series(points, n, true, HIGH_SPEEDS[i], paper_acceleration, false, &high[i]);
+        snprintf(high[i].name, sizeof high[i].name, "v0 = %g m/s", HIGH_SPEEDS[i]);
     }
-
-    out[0] = (vbi_claim){.id = "C1",
-                         .statement = "At low initial speed (v0 = 10, 20 m/s) the mid-span response grows with the acceleration a (Figs 2-3; a = 0, 9, 12, 15, 18 m/s²).",
-                         .rule = trend_rule};
-    judge_trend(&out[0], low, 2, +1, "a", "m/s²");
-
-    out[1] = (vbi_claim){.id = "C2",
-                         .statement = "At v0 = 30, 40 m/s the acceleration changes the mid-span response little (Figs 4-5; a = 0, 9, 12, 15, 18 m/s²).",
-                         .rule = "Spread = (largest peak - smallest peak) / peak at the smallest a, over a = 0, 9, 12, 15, 18 m/s² at one v0. "
-                                 "Holds: the spread is at most 10 % at both v0 = 30 and 40 m/s. Partly: at one of them, "
-                                 "or both spreads are below the smallest spread at v0 = 10, 20 m/s (a smaller effect, "
-                                 "though not a little one). Does not hold: otherwise."};
-    judge_c2(&out[1], high, 2, low, 2);
-
-    out[2] = (vbi_claim){.id = "C3",
-                         .statement = "A larger deceleration gives a smaller mid-span deflection (Figs 6-8, v0 = 20, 30, 40 m/s; every a ≤ 0 of the report).",
-                         .rule = trend_rule};
-    judge_trend(&out[2], decel, 3, -1, "|a|", "m/s²");
-
-    out[3] = (vbi_claim){.id = "C4",
-                         .statement = "A higher initial speed gives a larger mid-span deflection (Figs 9-10, a = +6 and -6 m/s²).",
-                         .rule = trend_rule};
-    judge_trend(&out[3], speed, 2, +1, "v0", "m/s");
+    for (int i = 0; i < COUNT(SPEED_ACCELERATIONS); i++) {
+        build_series(points, n, false, SPEED_ACCELERATIONS[i], any_value, false, &speed[i]);
+        snprintf(speed[i].name, sizeof speed[i].name, "a = %g m/s²", SPEED_ACCELERATIONS[i]);
+    }
+    for (int i = 0; i < COUNT(BRAKING_SPEEDS); i++) {
+        build_series(points, n, true, BRAKING_SPEEDS[i], non_positive, true, &decel[i]);
+        snprintf(decel[i].name, sizeof decel[i].name, "v0 = %g m/s", BRAKING_SPEEDS[i]);
+    }
+    judge_trend(&out[0], low, COUNT(low), +1, "a", "m/s²");
+    judge_c2(&out[1], high, COUNT(high), low, COUNT(low));
+    judge_trend(&out[2], decel, COUNT(decel), -1, "|a|", "m/s²");
+    judge_trend(&out[3], speed, COUNT(speed), +1, "v0", "m/s");
 }
 
 const char *vbi_verdict_name(vbi_verdict v)

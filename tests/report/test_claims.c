@@ -60,6 +60,91 @@ static void expect(const vbi_claim *c, int i, vbi_verdict want, const char *worl
           vbi_verdict_name(c[i].verdict), vbi_verdict_name(want), c[i].evidence);
 }
 
+/* The text between `from` and `to` in s, or "" (for comparing lists). */
+static const char *between(const char *s, const char *from, const char *to, char *buf, size_t bufsz)
+{
+    buf[0] = '\0';
+    const char *a = strstr(s, from);
+    if (!a) return buf;
+    a += strlen(from);
+    const char *b = strstr(a, to);
+    if (!b) return buf;
+    snprintf(buf, bufsz, "%.*s", (int)(b - a), a);
+    return buf;
+}
+
+/* C1's series at v0 = 10 with steps of `step` times the tolerance. */
+static vbi_verdict c1_with_steps(double step)
+{
+    vbi_claim_point p[5];
+    static const double acc[5] = {0, 9, 12, 15, 18};
+    for (int j = 0; j < 5; j++)
+        p[j] = (vbi_claim_point){10, acc[j], MM * 40 * (1 + step * VBI_CLAIM_TREND_TOL * j)};
+    vbi_claim c[VBI_CLAIMS];
+    vbi_claims_judge(p, 5, c);
+    return c[0].verdict;
+}
+
+/* C2 at v0 = 30 and 40 with a spread of `spread` times the limit. */
+static vbi_verdict c2_with_spread(double spread)
+{
+    vbi_claim_point p[4];
+    for (int i = 0; i < 2; i++) {
+        p[2 * i] = (vbi_claim_point){30 + 10 * i, 0, 40 * MM};
+        p[2 * i + 1] = (vbi_claim_point){30 + 10 * i, 18, 40 * MM * (1 + spread * VBI_CLAIM_SMALL_SPREAD)};
+    }
+    vbi_claim c[VBI_CLAIMS];
+    vbi_claims_judge(p, 4, c);
+    return c[1].verdict;
+}
+
+/* The rules as printed are the rules applied: the tolerances the judge uses
+ * (found by moving across them) are the numbers the rule texts state, and the
+ * accelerations a statement lists are those its series take. */
+static void printed_rules_are_the_judged_ones(void)
+{
+    CHECK(c1_with_steps(1.05) == VBI_VERDICT_HOLDS && c1_with_steps(0.95) == VBI_VERDICT_PARTLY,
+          "C1 holds only with every step above VBI_CLAIM_TREND_TOL (below: partly, as the first to the last point rises)");
+    CHECK(c2_with_spread(0.99) == VBI_VERDICT_HOLDS && c2_with_spread(1.01) != VBI_VERDICT_HOLDS,
+          "C2 turns at a spread of VBI_CLAIM_SMALL_SPREAD");
+
+    vbi_claim_point p[128];
+    vbi_claim c[VBI_CLAIMS];
+    vbi_claims_judge(p, grid(p, paper_world), c);
+    char want[64], got[256], listed[256];
+    snprintf(want, sizeof want, "more than %g %% of", 100 * VBI_CLAIM_TREND_TOL);
+    for (int i = 0; i < VBI_CLAIMS; i++)
+        if (i != 1) CHECK(strstr(c[i].rule, want) != NULL, "%s's rule states '%s': %s", c[i].id, want, c[i].rule);
+    snprintf(want, sizeof want, "at most %g %%", 100 * VBI_CLAIM_SMALL_SPREAD);
+    CHECK(strstr(c[1].rule, want) != NULL, "C2's rule states '%s': %s", want, c[1].rule);
+
+    /* C1's statement lists a = 0, 9, 12, 15, 18 as its evidence uses them;
+     * C2's rule lists the same; both name the grid this test feeds in */
+    between(c[0].statement, "a = ", " m/s", listed, sizeof listed);
+    between(c[0].evidence, "v0 = 10 m/s: a = ", " m/s", got, sizeof got);
+    CHECK(strcmp(listed, "0, 9, 12, 15, 18") == 0 && strcmp(listed, got) == 0,
+          "C1 states a = '%s' and judges a = '%s'", listed, got);
+    between(c[1].rule, "over a = ", " m/s", got, sizeof got);
+    CHECK(strcmp(listed, got) == 0, "C2's rule lists a = '%s'", got);
+    between(c[1].statement, "At v0 = ", " m/s", listed, sizeof listed);
+    CHECK(strcmp(listed, "30, 40") == 0 && strstr(c[1].evidence, "v0 = 30 m/s: a =") &&
+              strstr(c[1].evidence, "v0 = 40 m/s: a ="),
+          "C2 states v0 = '%s' and judges those series: %s", listed, c[1].evidence);
+    between(c[2].statement, "v0 = ", " m/s", listed, sizeof listed);
+    CHECK(strcmp(listed, "20, 30, 40") == 0, "C3 states v0 = '%s'", listed);
+    for (int v = 20; v <= 40; v += 10) {
+        snprintf(want, sizeof want, "v0 = %d m/s: |a| =", v);
+        CHECK(strstr(c[2].evidence, want) != NULL, "C3 judges '%s': %s", want, c[2].evidence);
+    }
+    CHECK(strstr(c[3].statement, "a = +6 and -6 m/s") && strstr(c[3].evidence, "a = 6 m/s\u00b2: v0 =") &&
+              strstr(c[3].evidence, "a = -6 m/s\u00b2: v0 ="),
+          "C4 states and judges a = +6 and -6: %s | %s", c[3].statement, c[3].evidence);
+    for (int i = 0; i < VBI_CLAIMS; i++) {
+        snprintf(want, sizeof want, "C%d", i + 1);
+        CHECK(strcmp(c[i].id, want) == 0, "claim %d is %s", i, c[i].id);
+    }
+}
+
 int main(void)
 {
     vbi_claim_point p[128];
@@ -92,7 +177,6 @@ int main(void)
     vbi_claims_judge(rep, 4, c);
     expect(c, 0, VBI_VERDICT_HOLDS, "repeated");
 
-    for (int i = 0; i < VBI_CLAIMS; i++)
-        CHECK(c[i].rule && strlen(c[i].rule) > 40 && c[i].statement, "%s states its rule", c[i].id);
+    printed_rules_are_the_judged_ones();
     return TEST_RESULT();
 }
