@@ -8,11 +8,18 @@
  * both fail. Two directories with no PNG at all are an error (nothing was
  * compared) unless allow_empty. The run writes, under out_dir:
  *
- *     index.html   summary table, then each image's baseline, actual and
- *                  diff side by side with a swipe slider; one file, inline
- *                  CSS/JS, images as data URIs, no external request
+ *     index.html   the comparison rule, a plot of the changed-pixel ratio of
+ *                  every image in name (sequence) order, a table failures
+ *                  first and worst first, then each failure with baseline,
+ *                  actual and diff and a swipe / onion-skin view; inline
+ *                  CSS/JS, no external request. Within max_page_mb, images
+ *                  are embedded as data URIs: the worst failures in full,
+ *                  the rest as thumbnails linking to the files below
  *     junit.xml    one testcase per image, for CI systems
  *     diff/NAME    the diff image of each compared image (vbi_imgdiff)
+ *     thumbs/NAME  a thumbnail of each failing image (of its diff if any)
+ *     images/baseline/NAME, images/actual/NAME
+ *                  copies of the failing images not embedded in full
  *
  * each under a ".partial" name renamed into place when complete.
  *
@@ -48,6 +55,7 @@ typedef struct vbi_regress_item {
     vbi_regress_outcome outcome;
     vbi_imgdiff_result diff; /* of the best candidate (fewest differing pixels) */
     bool has_diff_image;     /* out_dir/diff/<name> was written */
+    bool has_thumbnail;      /* out_dir/thumbs/<name> was written */
     bool updated;            /* --update copied the actual image over the baseline */
     char message[VBI_ERRMSG_SIZE];
 } vbi_regress_item;
@@ -59,18 +67,30 @@ typedef struct vbi_regress_options {
     vbi_imgdiff_limits limits;
     bool update;      /* copy failing and extra actual images over the baselines */
     bool allow_empty; /* two directories without any PNG pass instead of failing */
+    double max_page_mb; /* budget of index.html, MB of 10^6 bytes; 0 embeds no image */
 } vbi_regress_options;
+
+/* The page budget by default: a page any browser opens at once. */
+#define VBI_REGRESS_DEFAULT_MAX_MB 10.0
 
 /* The whole run: items sorted by name, and the counts of each outcome. */
 typedef struct vbi_regress_report {
     vbi_regress_item *items;
     long n;
     long passed, failed, missing, extra, errors, updated;
+    /* indices into items: failures first (errors, missing, extra, then the
+     * failing comparisons by their share of changed pixels, largest first),
+     * then the passes; names break ties */
+    long *worst_first;
+    /* how index.html shows the images of each item: embedded in full, as a
+     * thumbnail, or only linked; and the page's size in bytes */
+    long shown_full, shown_thumbnail, shown_linked;
+    long page_bytes;
     char html_path[1100], junit_path[1100];
 } vbi_regress_report;
 
 /* Default imgdiff options and limits, update off, empty directories an
- * error, no directories. */
+ * error, page budget VBI_REGRESS_DEFAULT_MAX_MB, no directories. */
 void vbi_regress_defaults(vbi_regress_options *o);
 
 /* Compares the directories and writes the report (see the top of this file).

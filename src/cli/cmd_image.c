@@ -34,13 +34,18 @@ static const char imgdiff_usage[] =
 static const char regress_usage[] =
     "usage: vbi regress BASELINE_DIR ACTUAL_DIR -o DIR [--threshold T] [--count-aa]\n"
     "                   [--max-diff-pixels N] [--max-diff-ratio R] [--update] [--allow-empty]\n"
-    "                   [--quiet]\n"
+    "                   [--max-mb M] [--verbose | --quiet]\n"
     "  Compares every PNG of ACTUAL_DIR with the baseline of the same name, or with\n"
     "  an alternate NAME_1.png, NAME_2.png, ... (a match with any one passes), using\n"
     "  imgdiff's comparison and options. Baselines without an actual image and\n"
-    "  actual images without a baseline fail. Writes DIR/index.html (self-contained:\n"
-    "  summary, then baseline, actual and diff of each image with a swipe slider),\n"
-    "  DIR/junit.xml and DIR/diff/NAME.png.\n"
+    "  actual images without a baseline fail. Writes DIR/index.html (the rule, a plot\n"
+    "  of the changed pixels per image in name order, the images failures first and\n"
+    "  worst first, each failure's baseline, actual and diff with swipe and onion\n"
+    "  skin), DIR/junit.xml, DIR/diff/NAME.png, and beside the page thumbnails and\n"
+    "  copies of the failing images it links instead of embedding. Prints one line.\n"
+    "  --max-mb M     keep index.html within M MB (default 10): the worst failures\n"
+    "                 embedded in full, the rest as thumbnails or links\n"
+    "  --verbose      also one line per image; --quiet: nothing on stdout\n"
     "  --update   copy failing and new actual images over the baselines (NAME.png);\n"
     "             passing images are left alone; missing ones are listed, not deleted\n"
     "  --allow-empty  pass when neither directory holds a PNG (else an error)\n"
@@ -53,7 +58,8 @@ typedef struct diff_args {
     vbi_imgdiff_options diff;
     vbi_imgdiff_limits limits;
     const char *diff_path, *out_dir;
-    bool json, quiet, update, allow_empty;
+    bool json, quiet, verbose, update, allow_empty;
+    double max_mb;
     const char *pos[2];
     int n_pos;
 } diff_args;
@@ -85,6 +91,7 @@ static bool value_option(diff_args *a, const char *opt, const char *val, const c
     if (strcmp(opt, "--threshold") == 0) ok = parse_double(val, 0, 1, &a->diff.threshold);
     else if (strcmp(opt, "--max-diff-ratio") == 0) ok = parse_double(val, 0, 1, &a->limits.max_diff_ratio);
     else if (strcmp(opt, "--max-diff-pixels") == 0) ok = parse_long(val, &a->limits.max_diff_pixels);
+    else if (strcmp(opt, "--max-mb") == 0) ok = parse_double(val, 0, 1e6, &a->max_mb);
     else if (strcmp(opt, "--diff") == 0) a->diff_path = val;
     else a->out_dir = val;
     if (!ok) fprintf(stderr, "vbi %s: bad value '%s' for %s\n", cmd, val, opt);
@@ -96,7 +103,7 @@ static bool takes_value(const char *opt, bool regress)
     return strcmp(opt, "--threshold") == 0 || strcmp(opt, "--max-diff-ratio") == 0 ||
            strcmp(opt, "--max-diff-pixels") == 0 ||
            (!regress && strcmp(opt, "--diff") == 0) ||
-           (regress && (strcmp(opt, "-o") == 0 || strcmp(opt, "--out") == 0));
+           (regress && (strcmp(opt, "-o") == 0 || strcmp(opt, "--out") == 0 || strcmp(opt, "--max-mb") == 0));
 }
 
 static bool flag_option(diff_args *a, const char *opt, bool regress)
@@ -106,6 +113,7 @@ static bool flag_option(diff_args *a, const char *opt, bool regress)
     else if (!regress && strcmp(opt, "--json") == 0) a->json = true;
     else if (regress && strcmp(opt, "--update") == 0) a->update = true;
     else if (regress && strcmp(opt, "--allow-empty") == 0) a->allow_empty = true;
+    else if (regress && (strcmp(opt, "--verbose") == 0 || strcmp(opt, "-v") == 0)) a->verbose = true;
     else return false;
     return true;
 }
@@ -117,6 +125,7 @@ static int parse_args(int argc, char **argv, diff_args *a, bool regress)
     memset(a, 0, sizeof *a);
     vbi_imgdiff_defaults(&a->diff);
     vbi_imgdiff_limits_default(&a->limits);
+    a->max_mb = VBI_REGRESS_DEFAULT_MAX_MB;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) { fputs(usage, stdout); return -1; }
@@ -223,18 +232,22 @@ int cmd_imgdiff(int argc, char **argv)
 
 /* ---- regress ---------------------------------------------------------- */
 
-static void print_report(const vbi_regress_report *rep, bool quiet)
+/* One line, the worst image named; --verbose first lists every image. */
+static void print_report(const vbi_regress_report *rep, bool verbose)
 {
-    for (long i = 0; i < rep->n; i++) {
+    for (long i = 0; verbose && i < rep->n; i++) {
         const vbi_regress_item *it = &rep->items[i];
-        if (it->outcome == VBI_REGRESS_PASS && quiet) continue;
         printf("  %-7s %s: %s%s\n", vbi_regress_outcome_name(it->outcome), it->name, it->message,
                it->updated ? " (baseline updated)" : "");
     }
     printf("%ld images: %ld passed, %ld failed, %ld missing, %ld extra, %ld errors", rep->n, rep->passed,
            rep->failed, rep->missing, rep->extra, rep->errors);
     if (rep->updated) printf("; %ld baselines updated", rep->updated);
-    printf("\nreport: %s\njunit:  %s\n", rep->html_path, rep->junit_path);
+    const vbi_regress_item *worst = rep->n ? &rep->items[rep->worst_first[0]] : NULL;
+    if (worst && worst->outcome != VBI_REGRESS_PASS)
+        printf("; worst %s %s: %s", vbi_regress_outcome_name(worst->outcome), worst->name, worst->message);
+    printf("; report %s (%.1f MB)\n", rep->html_path, (double)rep->page_bytes / 1e6);
+    if (verbose) printf("junit:  %s\n", rep->junit_path);
 }
 
 static int regress_exit(const vbi_regress_report *rep, bool update)
@@ -262,6 +275,7 @@ int cmd_regress(int argc, char **argv)
     o.limits = a.limits;
     o.update = a.update;
     o.allow_empty = a.allow_empty;
+    o.max_page_mb = a.max_mb;
     char err[VBI_ERRMSG_SIZE];
     vbi_regress_report rep;
     vbi_status st = vbi_regress_run(&o, &rep, err, sizeof err);
@@ -270,7 +284,7 @@ int cmd_regress(int argc, char **argv)
         vbi_regress_report_free(&rep);
         return EXIT_ERROR;
     }
-    print_report(&rep, a.quiet);
+    if (!a.quiet) print_report(&rep, a.verbose);
     rc = regress_exit(&rep, a.update);
     vbi_regress_report_free(&rep);
     return rc;

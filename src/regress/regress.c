@@ -126,19 +126,6 @@ static void try_candidate(const vbi_regress_options *o, const vbi_image *act, co
              strcmp(name, it->name) ? name : "", strcmp(name, it->name) ? ")" : "");
 }
 
-static void write_diff_image(const vbi_regress_options *o, vbi_regress_item *it, const vbi_image *d)
-{
-    char dir[1100], path[1400], msg[VBI_ERRMSG_SIZE];
-    if (join(dir, sizeof dir, o->out_dir, "diff", msg, sizeof msg) || vbi_make_dirs(dir, msg, sizeof msg) ||
-        join(path, sizeof path, dir, it->name, msg, sizeof msg) ||
-        vbi_png_write_rgba(path, d->rgba, d->width, d->height, false, msg, sizeof msg)) {
-        snprintf(it->message + strlen(it->message), sizeof it->message - strlen(it->message),
-                 "; no diff image: %s", msg);
-        return;
-    }
-    it->has_diff_image = true;
-}
-
 /* One actual image against every baseline that serves it. */
 static void compare_actual(const vbi_regress_options *o, const name_list *base, const name_list *act,
                            const char *name, vbi_regress_item *it)
@@ -157,7 +144,9 @@ static void compare_actual(const vbi_regress_options *o, const name_list *base, 
         it->outcome = VBI_REGRESS_EXTRA;
         snprintf(it->message, sizeof it->message, "no baseline %s in %s", name, o->baseline_dir);
     }
-    if (best.rgba) write_diff_image(o, it, &best);
+    if (best.rgba) regress_write_diff(o, it, &best);
+    /* the diff shows where a failure lies; without one, the image itself */
+    if (it->outcome != VBI_REGRESS_PASS) regress_write_thumbnail(o, it, best.rgba ? &best : &a);
     vbi_image_free(&best);
     vbi_image_free(&a);
 }
@@ -168,21 +157,6 @@ static bool baseline_unused(const char *b, const name_list *act)
     if (has_name(act, b)) return false;
     char primary[VBI_REGRESS_NAME_SIZE];
     return !(alternate_of(b, primary, sizeof primary) && has_name(act, primary));
-}
-
-static vbi_status copy_file(const char *from, const char *to, char *err, size_t errsz)
-{
-    FILE *in = fopen(from, "rb");
-    if (!in) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s': %s", from, strerror(errno));
-    vbi_atomic_file af;
-    vbi_status st = vbi_atomic_open(&af, to, err, errsz);
-    char buf[65536];
-    for (size_t n; !st && (n = fread(buf, 1, sizeof buf, in)) > 0;)
-        if (fwrite(buf, 1, n, af.f) != n) st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot write '%s'", to);
-    if (!st && ferror(in)) st = vbi_fail(err, errsz, VBI_ERR_IO, "error reading '%s'", from);
-    fclose(in);
-    if (st) { vbi_atomic_abandon(&af); return st; }
-    return vbi_atomic_commit(&af, err, errsz);
 }
 
 /* --update: failing, extra and mis-sized images become the baselines;
@@ -198,7 +172,7 @@ static vbi_status update_baselines(const vbi_regress_options *o, vbi_regress_rep
         char from[1100], to[1100];
         vbi_status st = join(from, sizeof from, o->actual_dir, it->name, err, errsz);
         if (!st) st = join(to, sizeof to, o->baseline_dir, it->name, err, errsz);
-        if (!st) st = copy_file(from, to, err, errsz);
+        if (!st) st = regress_copy_file(from, to, err, errsz);
         if (st) return st;
         it->updated = true;
         rep->updated++;
@@ -222,6 +196,42 @@ static int compare_items(const void *a, const void *b)
     return strcmp(((const vbi_regress_item *)a)->name, ((const vbi_regress_item *)b)->name);
 }
 
+/* Failures before passes; among failures those that could not be compared
+ * at all, then the largest share of changed pixels. */
+static int severity(vbi_regress_outcome out)
+{
+    switch (out) {
+    case VBI_REGRESS_ERROR: return 0;
+    case VBI_REGRESS_MISSING: return 1;
+    case VBI_REGRESS_EXTRA: return 2;
+    case VBI_REGRESS_FAIL: return 3;
+    case VBI_REGRESS_PASS: return 4;
+    }
+    return 5;
+}
+
+static int compare_worst(const void *pa, const void *pb)
+{
+    const vbi_regress_item *a = *(const vbi_regress_item *const *)pa, *b = *(const vbi_regress_item *const *)pb;
+    int sa = severity(a->outcome), sb = severity(b->outcome);
+    if (sa != sb) return sa < sb ? -1 : 1;
+    if (a->outcome == VBI_REGRESS_FAIL && a->diff.diff_ratio != b->diff.diff_ratio)
+        return a->diff.diff_ratio > b->diff.diff_ratio ? -1 : 1;
+    return strcmp(a->name, b->name);
+}
+
+static vbi_status order_worst_first(vbi_regress_report *rep, char *err, size_t errsz)
+{
+    const vbi_regress_item **p = malloc((size_t)(rep->n + 1) * sizeof *p);
+    rep->worst_first = malloc((size_t)(rep->n + 1) * sizeof *rep->worst_first);
+    if (!p || !rep->worst_first) { free(p); return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); }
+    for (long i = 0; i < rep->n; i++) p[i] = &rep->items[i];
+    if (rep->n) qsort(p, (size_t)rep->n, sizeof *p, compare_worst);
+    for (long i = 0; i < rep->n; i++) rep->worst_first[i] = p[i] - rep->items;
+    free(p);
+    return VBI_OK;
+}
+
 static vbi_status compare_all(const vbi_regress_options *o, const name_list *base, const name_list *act,
                               vbi_regress_report *rep, char *err, size_t errsz)
 {
@@ -238,7 +248,7 @@ static vbi_status compare_all(const vbi_regress_options *o, const name_list *bas
     }
     qsort(rep->items, (size_t)rep->n, sizeof *rep->items, compare_items);
     count(rep);
-    return VBI_OK;
+    return order_worst_first(rep, err, errsz);
 }
 
 void vbi_regress_defaults(vbi_regress_options *o)
@@ -246,6 +256,7 @@ void vbi_regress_defaults(vbi_regress_options *o)
     memset(o, 0, sizeof *o);
     vbi_imgdiff_defaults(&o->diff);
     vbi_imgdiff_limits_default(&o->limits);
+    o->max_page_mb = VBI_REGRESS_DEFAULT_MAX_MB;
 }
 
 vbi_status vbi_regress_run(const vbi_regress_options *o, vbi_regress_report *rep, char *err,
@@ -289,5 +300,6 @@ const char *vbi_regress_outcome_name(vbi_regress_outcome out)
 void vbi_regress_report_free(vbi_regress_report *rep)
 {
     free(rep->items);
+    free(rep->worst_first);
     memset(rep, 0, sizeof *rep);
 }

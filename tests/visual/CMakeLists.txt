@@ -110,3 +110,10 @@ foreach(mode identical one_pixel antialiasing sizes unreadable huge json diff_im
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_${mode} -DMODE=${mode}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_image.cmake)
 endforeach()
+
+# A sequence whose frames from K on differ: failures worst first, a step at K
+# in the plot, the page within --max-mb, one line on the terminal.
+find_program(PYTHON3 python3 REQUIRED)
+add_test(NAME regress_sequence
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/regress_sequence.py $<TARGET_FILE:vbi_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sequence)
