@@ -159,9 +159,12 @@ typedef struct vbi_render_settings {
     int width, height;    /* frame size, px */
     double fps;           /* frames per second of the animation */
     double time_scale;    /* simulated seconds per animation second */
-    double exaggeration;  /* deflection and pitch factor; NAN means auto */
+    double exaggeration;  /* factor on deflections and the road profile; NAN means auto */
+    double vehicle_exaggeration; /* on each vehicle's motion relative to the road under it; NAN: auto */
     vbi_antialias antialias;
     bool force_arrows;    /* draw contact-force arrows */
+    char follow[VBI_NAME_SIZE + 12]; /* the vehicle the close-up and header follow; "auto" or empty:
+                                        the one nearest mid-span */
 } vbi_render_settings;
 
 typedef enum vbi_study_axis { VBI_AXIS_TIME = 0, VBI_AXIS_FRONT_POSITION = 1 } vbi_study_axis;

@@ -195,6 +195,20 @@ vbi_kinematics vbi_model_kinematics(const vbi_model *m, double t);
 void vbi_vehicle_motion_at(const vbi_model *m, int v, double t, double *x_front, double *speed,
                            double *accel);
 
+/* Index of the vehicle called name (as frames label it: "east", "vehicle2"),
+ * or -1; an empty name matches none. */
+int vbi_model_vehicle_named(const vbi_model *m, const char *name);
+
+/* True if vehicle v brakes or accelerates (a phase with a != 0) at some time
+ * in [t0, t1]. */
+bool vbi_vehicle_changes_speed(const vbi_model *m, int v, double t0, double t1);
+
+/* True if vehicle v is a half car with vehicle.cg_height = 0 that changes
+ * speed in [t0, t1]: the model then has no longitudinal load transfer
+ * (MODEL.md, the m_b a h term), so the body cannot dive or squat however
+ * hard it brakes. Frames and reports say "no load transfer (h = 0)". */
+bool vbi_vehicle_no_load_transfer(const vbi_model *m, int v, double t0, double t1);
+
 /* The segment between consecutive event times that contains [t0, t1]. */
 vbi_segment vbi_model_segment(const vbi_model *m, double t0, double t1);
 

@@ -99,11 +99,20 @@ const vbi_frame_state *vbi_render_track_frame(const vbi_render_track *tr, long i
 /* The recorded frame nearest to time t (for a still). */
 const vbi_frame_state *vbi_render_track_frame_at(const vbi_render_track *tr, double t);
 
-/* The factor on deflections, the road profile and pitch: rs->exaggeration
- * if it is a number, else a 1-2-5 number putting the run's peak
- * displacement (mid-span deflection, or the road r = Y + z_road under any
- * wheel) at about 5 % of the span; 1 when nothing deflects. */
+/* The factor on deflections and the road profile (so on every contact
+ * point): rs->exaggeration if it is a number, else a 1-2-5 number putting
+ * the run's peak displacement (mid-span deflection, or the road r = Y +
+ * z_road under any wheel) at about 5 % of the span; 1 when nothing deflects. */
 double vbi_render_track_exaggeration(const vbi_render_track *tr);
+
+/* The factor on each vehicle's motion relative to the road under it (tyre
+ * and suspension strokes, bounce, and pitch against the chord of its contact
+ * points): rs->vehicle_exaggeration if it is a number, else the largest
+ * 1-2-5 number (it may be below 1) that keeps, over the recorded frames and
+ * curve samples, the drawn relative pitch within 4 degrees, the bounce within
+ * half the drawn body's height and each spring's stroke within half its
+ * drawn length, and at most vbi_render_track_exaggeration. */
+double vbi_render_track_vehicle_exaggeration(const vbi_render_track *tr);
 
 /* Frees tr (NULL is fine). */
 void vbi_render_track_free(vbi_render_track *tr);

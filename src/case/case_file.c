@@ -181,11 +181,17 @@ static const key_def key_table[] = {
     {"render", "time_scale", KEY_DOUBLE, OFF(render.time_scale), NULL,
      RANGE_LO_OPEN | RANGE_HI, 0, 1000, "", "simulated seconds per animation second"},
     {"render", "exaggeration", KEY_AUTO_DOUBLE, OFF(render.exaggeration), NULL, POS, "",
-     "factor on deflection and pitch (auto: from the run's peak)"},
+     "factor on the deck's deflection and the road profile (auto: from the run's peak)"},
+    {"render", "vehicle_exaggeration", KEY_AUTO_DOUBLE, OFF(render.vehicle_exaggeration), NULL, POS,
+     "", "factor on each vehicle's motion relative to the road under it (auto: the largest pitch "
+     "at most 4 degrees, bounce within the body's height; never above render.exaggeration)"},
     {"render", "antialias", KEY_ENUM, OFF(render.antialias), antialias_names, ANY, "",
      "analytic (shader coverage, fast) or msaa (4x multisampling)"},
     {"render", "force_arrows", KEY_BOOL, OFF(render.force_arrows), NULL, ANY, "",
      "draw contact-force arrows"},
+    {"render", "follow", KEY_STRING, OFF(render.follow), NULL, ANY, "",
+     "the vehicle the close-up and the header follow: auto (the one on the span nearest mid-span) "
+     "or a vehicle's name (as the frames label it, e.g. east, vehicle2)"},
 
     {"study", "vary", KEY_STRING, OFF(study.vary), NULL, ANY, "",
      "key varied by the study, e.g. motion.a"},
@@ -273,7 +279,8 @@ void vbi_case_defaults(vbi_case *c)
     c->output = (vbi_output_settings){.step = 0.005, .n_probes = 0};
     c->render = (vbi_render_settings){.backend = VBI_BACKEND_AUTO, .width = 1280, .height = 720,
                                       .fps = 30.0, .time_scale = 1.0, .exaggeration = NAN,
-                                      .antialias = VBI_AA_ANALYTIC, .force_arrows = true};
+                                      .vehicle_exaggeration = NAN, .antialias = VBI_AA_ANALYTIC,
+                                      .force_arrows = true, .follow = "auto"};
     c->figure = (vbi_figure_settings){.width = 1600, .height = 1000, .scale = 1};
     for (int i = 0; i < VBI_MAX_KEYS; i++) c->key_line[i] = -1;
 }

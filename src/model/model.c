@@ -176,6 +176,49 @@ static vbi_status add_vehicle(vbi_model *m, const vbi_case *view, int copy, char
     return VBI_OK;
 }
 
+/* render.follow names one of the run's vehicles (or is auto): checked here,
+ * where the vehicles have their names, so the message can say where the key
+ * was set. */
+static vbi_status check_follow(const vbi_model *m, const vbi_case *c, char *err, size_t errsz)
+{
+    const char *name = c->render.follow;
+    if (!name[0] || strcmp(name, "auto") == 0 || vbi_model_vehicle_named(m, name) >= 0) return VBI_OK;
+    char where[VBI_PATH_SIZE + 16], names[160] = "";
+    size_t used = 0;
+    for (int i = 0; i < m->n_vehicles && used < sizeof names; i++)
+        if (m->vehicle[i].name[0])
+            used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", used ? ", " : "",
+                                     m->vehicle[i].name);
+    return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                    "%s: render.follow = '%s': no vehicle of that name; allowed: auto%s%s",
+                    vbi_case_key_origin(c, "render.follow", where, sizeof where), name,
+                    names[0] ? " or one of " : " (the run's vehicle has no name)", names);
+}
+
+int vbi_model_vehicle_named(const vbi_model *m, const char *name)
+{
+    for (int i = 0; name[0] && i < m->n_vehicles; i++)
+        if (strcmp(m->vehicle[i].name, name) == 0) return i;
+    return -1;
+}
+
+bool vbi_vehicle_changes_speed(const vbi_model *m, int v, double t0, double t1)
+{
+    const vbi_model_vehicle *veh = &m->vehicle[v];
+    for (int i = 0; i < veh->n_phases; i++) {
+        double end = i + 1 < veh->n_phases ? veh->phase[i + 1].t0 : INFINITY;
+        if (veh->phase[i].a != 0.0 && veh->phase[i].t0 <= t1 && end > t0) return true;
+    }
+    return false;
+}
+
+bool vbi_vehicle_no_load_transfer(const vbi_model *m, int v, double t0, double t1)
+{
+    const vbi_model_vehicle *veh = &m->vehicle[v];
+    return veh->kind == VBI_VEHICLE_HALF_CAR && veh->cg_height == 0.0 &&
+           vbi_vehicle_changes_speed(m, v, t0, t1);
+}
+
 /* ---- events and the end of the run ----------------------------------------- */
 
 static int compare_double(const void *a, const void *b)
@@ -374,6 +417,7 @@ vbi_status vbi_model_init_cached(vbi_model *m, const vbi_case *c, vbi_road_cache
     bool auto_end = isnan(c->motion.t_end);
     if (!auto_end) m->t_end = c->motion.t_end;
     vbi_status st = build_vehicles(m, c, auto_end, err, errsz);
+    if (!st) st = check_follow(m, c, err, errsz);
     if (st) return st;
     if (m->t_end / c->output.step > MAX_SAMPLES) {
         char where[VBI_PATH_SIZE + 16];

@@ -104,6 +104,7 @@ static void layout(vbi_renderer *r)
     v->deck_half = (float)(6.5 * r->k);
     v->ground = (float)(0.13 * H);
     v->arrow_px = (float)(30 * r->k);
+    v->lane = (float)(7 * r->k);
     v->clip = (plot_rect){0, (float)(0.1 * H), (float)W, (float)(0.325 * H)};
     v->detail = false;
     v->force_arrows = r->rs.force_arrows;
@@ -126,6 +127,7 @@ vbi_status vbi_renderer_create(const vbi_render_settings *rs, const vbi_model *m
     if (!st) st = gl_context_open(rs->backend, rs->width, rs->height, &r->backend, &r->ctx, &r->gl, err, errsz);
     if (st) { vbi_renderer_free(r); return st; }
     layout(r);
+    r->follow = vbi_model_vehicle_named(&r->model, r->rs.follow);
     st = make_framebuffers(r, err, errsz);
     if (!st) st = canvas_init(&r->cv, &r->gl, rs->width, rs->height, rs->antialias == VBI_AA_ANALYTIC, err, errsz);
     if (!st) st = text_init(&r->ta, &r->gl, r->k, err, errsz);
@@ -153,15 +155,23 @@ void vbi_renderer_deck_pixel(const vbi_renderer *r, double x, double deflection,
 
 /* ---- the frame ------------------------------------------------------------ */
 
-static void draw_header_static(vbi_renderer *r, double e)
+/* Both factors, as the frame prints them: "deflection ×100 (auto), vehicle
+ * motion ×20 (auto)". */
+static void factors_text(const vbi_renderer *r, double e, double ev, char *buf, size_t bufsz)
+{
+    snprintf(buf, bufsz, "%s \xc3\x97%g%s, vehicle motion \xc3\x97%g%s",
+             r->model.road.profile == VBI_ROAD_SMOOTH ? "deflection" : "deflection and road", e,
+             isnan(r->rs.exaggeration) ? " (auto)" : "", ev,
+             isnan(r->rs.vehicle_exaggeration) ? " (auto)" : "");
+}
+
+static void draw_header_static(vbi_renderer *r, double e, double ev)
 {
     canvas *cv = &r->cv;
     const text_atlas *ta = &r->ta;
     float W = (float)r->rs.width, k = (float)r->k;
-    char buf[128], title[VBI_TITLE_SIZE + 4];
-    snprintf(buf, sizeof buf, "%s \xc3\x97%g%s",
-             r->model.road.profile == VBI_ROAD_SMOOTH ? "deflection and pitch" : "deflection, road and pitch",
-             e, isnan(r->rs.exaggeration) ? " (auto)" : "");
+    char buf[160], title[VBI_TITLE_SIZE + 4];
+    factors_text(r, e, ev, buf, sizeof buf);
     text_draw(ta, cv, TEXT_NORMAL, W - 24 * k, 30 * k, buf, MUTED, 1.0f);
     /* a long title gives way to the factor, which the frame must show */
     float room = W - 72 * k - text_width(ta, TEXT_NORMAL, buf);
@@ -175,38 +185,72 @@ static void draw_header_static(vbi_renderer *r, double e)
     canvas_line(cv, 24 * k, 68 * k, W - 24 * k, 68 * k, 1.0f, PANEL_EDGE);
 }
 
+/* The second header line: the time, and the numbers of the vehicle the
+ * close-up follows (named when the run has several). */
 static void draw_readouts(vbi_renderer *r, const vbi_frame_state *f)
 {
     canvas *cv = &r->cv;
     const text_atlas *ta = &r->ta;
+    const vbi_model *m = &r->model;
     float k = (float)r->k;
-    char buf[512], forces[96];
-    /* the lead vehicle's wheels: a one-wheel vehicle's wheel is both */
-    if (r->model.lead_wheel[VBI_REAR] == r->model.lead_wheel[VBI_FRONT])
-        snprintf(forces, sizeof forces, "P = %.1f kN", f->contact_force[VBI_FRONT] / 1000);
+    char buf[512], forces[96], who[VBI_NAME_SIZE + 16] = "";
+    if (!f->wheels || f->n_wheels < m->n_wheels) return;
+    int i = renderer_followed(r, f);
+    const vbi_model_vehicle *veh = &m->vehicle[i];
+    const vbi_frame_wheel *W = &f->wheels[veh->first_wheel];
+    double x, speed, accel;
+    vbi_vehicle_motion_at(m, i, f->t, &x, &speed, &accel);
+    const char *sep = m->n_vehicles > 1 ? "   " : "     ";
+    /* a one-wheel vehicle's wheel is both */
+    if (veh->n_wheels == 1)
+        snprintf(forces, sizeof forces, "P = %.1f kN", W[0].contact_force / 1000);
     else
-        snprintf(forces, sizeof forces, "P_r = %.1f kN     P_f = %.1f kN",
-                 f->contact_force[VBI_REAR] / 1000, f->contact_force[VBI_FRONT] / 1000);
+        snprintf(forces, sizeof forces, "P_r = %.1f kN%sP_f = %.1f kN", W[0].contact_force / 1000, sep,
+                 W[veh->n_wheels - 1].contact_force / 1000);
+    if (m->n_vehicles > 1 && veh->name[0]) snprintf(who, sizeof who, "%s:  ", veh->name);
     snprintf(buf, sizeof buf,
-             "t = %.3f s     v = %.2f m/s     a = %.2f m/s\xc2\xb2     x_f = %.2f m     w_mid = %.2f mm"
-             "     %s%s",
-             f->t, f->kin.v, f->kin.a, f->kin.x[VBI_FRONT], 1000 * f->w_mid, forces,
-             f->kin.stopped ? "     stopped" : "");
+             "t = %.3f s%s%sv = %.2f m/s%sa = %.2f m/s\xc2\xb2%sx_f = %.2f m%sw_mid = %.2f mm%s%s%s%s",
+             f->t, sep, who, speed, sep, accel, sep, W[veh->n_wheels - 1].x, sep, 1000 * f->w_mid, sep,
+             forces, speed == 0.0 && accel == 0.0 ? sep : "", speed == 0.0 && accel == 0.0 ? "stopped" : "");
     text_draw(ta, cv, TEXT_NORMAL, 24 * k, 58 * k, buf, INK, 0);
 }
 
-static void panel_frame(vbi_renderer *r, plot_rect b, const char *label)
+static void panel_frame(vbi_renderer *r, plot_rect b, const char *caption)
 {
     float p[8] = {b.x, b.y, b.x + b.w, b.y, b.x + b.w, b.y + b.h, b.x, b.y + b.h};
     canvas_stroke(&r->cv, p, 4, 1.0f, PANEL_EDGE, true);
-    text_draw(&r->ta, &r->cv, TEXT_SMALL, b.x + 10 * (float)r->k, b.y + 18 * (float)r->k, label, MUTED, 0);
+    text_draw(&r->ta, &r->cv, TEXT_SMALL, b.x + 10 * (float)r->k, b.y + 18 * (float)r->k, caption, MUTED, 0);
+}
+
+int renderer_followed(const vbi_renderer *r, const vbi_frame_state *f)
+{
+    const vbi_model *m = &r->model;
+    if (r->follow >= 0 && r->follow < m->n_vehicles) return r->follow;
+    if (!f->wheels || f->n_wheels < m->n_wheels) return 0;
+    /* on the span: the distance from mid-span; off it, from the span, after all on it */
+    int best = 0;
+    double best_key = INFINITY, L = m->span;
+    for (int i = 0; i < m->n_vehicles; i++) {
+        double x = vehicle_centre_x(m, i, f);
+        if (!isfinite(x)) continue;
+        double key = x >= 0 && x <= L ? fabs(x - 0.5 * L) : L + (x < 0 ? -x : x - L);
+        if (key < best_key) { best_key = key; best = i; }
+    }
+    return best;
+}
+
+int renderer_label_boxes(const vbi_renderer *r, int view, const plot_rect **boxes)
+{
+    const label_set *ls = &r->labels[view ? 1 : 0];
+    *boxes = ls->boxes + ls->n_blocked;
+    return ls->n_boxes - ls->n_blocked;
 }
 
 scene_view renderer_detail_view(const vbi_renderer *r, const vbi_frame_state *f, double e)
 {
     plot_rect b = r->detail_box;
     const vbi_model *m = &r->model;
-    double xc = f->wheels ? vehicle_centre_x(m, 0, f) : f->kin.x[VBI_REAR] + m->vehicle[0].cg_to_rear;
+    double xc = f->wheels ? vehicle_centre_x(m, renderer_followed(r, f), f) : 0.0;
     /* a one-wheel vehicle gets the room of the paper's half car */
     double width_m = fmax(m->axle_spacing, CLOSEUP_MIN_LENGTH) + 8.0;
     scene_view v = r->main_view;
@@ -217,6 +261,7 @@ scene_view renderer_detail_view(const vbi_renderer *r, const vbi_frame_state *f,
     double under = m->road.profile == VBI_ROAD_SMOOTH ? scene_deflection(&r->sc, f, xc)
                                                         : scene_road(&r->sc, f, xc);
     v.top = b.y + 0.74f * b.h - v.s * (float)(e * under);
+    v.lane = 0.5f * v.s;
     v.deck_half = 0.3f * v.s;
     v.ground = 40.0f * v.s;
     v.arrow_px = 0.17f * b.h;
@@ -225,19 +270,27 @@ scene_view renderer_detail_view(const vbi_renderer *r, const vbi_frame_state *f,
     return v;
 }
 
-/* The close-up follows the lead vehicle. */
-static void draw_detail(vbi_renderer *r, const vbi_frame_state *f, double e)
+/* The close-up follows renderer_followed's vehicle; its labels keep clear
+ * of the panel's caption. */
+static void draw_detail(vbi_renderer *r, const vbi_frame_state *f, double e, double ev)
 {
     const vbi_model *m = &r->model;
     plot_rect b = r->detail_box;
     scene_view v = renderer_detail_view(r, f, e);
-    scene_draw(&r->sc, &r->cv, &r->ta, &v, f, e);
-    char label[VBI_NAME_SIZE + 64];
-    if (m->n_vehicles > 1 && m->vehicle[0].name[0])
-        snprintf(label, sizeof label, "close-up of %s (same exaggeration)", m->vehicle[0].name);
+    int i = renderer_followed(r, f);
+    char caption[VBI_NAME_SIZE + 64];
+    if (m->n_vehicles > 1 && m->vehicle[i].name[0])
+        snprintf(caption, sizeof caption, "close-up of %s (same factors)", m->vehicle[i].name);
     else
-        snprintf(label, sizeof label, "vehicle close-up (same exaggeration)");
-    panel_frame(r, b, label);
+        snprintf(caption, sizeof caption, "vehicle close-up (same factors)");
+    label_set *ls = &r->labels[1];
+    labels_begin(ls, v.clip);
+    float k = (float)r->k, pad = 4 * k;
+    labels_block(ls, (plot_rect){b.x, b.y, 10 * k + text_width(&r->ta, TEXT_SMALL, caption) + pad,
+                                 18 * k + pad + 0.3f * (float)r->ta.styles[TEXT_SMALL].px});
+    vehicle_scales sk = {e, ev, i, ls};
+    scene_draw(&r->sc, &r->cv, &r->ta, &v, f, &sk);
+    panel_frame(r, b, caption);
 }
 
 /* The inset's axes and data: the same for every frame of a track. */
@@ -311,7 +364,7 @@ void renderer_prepare(vbi_renderer *r, const vbi_render_track *tr)
     begin_target(r, r->static_fbo);
     gl->ClearColor(1, 1, 1, 1);
     gl->Clear(GL_COLOR_BUFFER_BIT);
-    draw_header_static(r, vbi_render_track_exaggeration(tr));
+    draw_header_static(r, vbi_render_track_exaggeration(tr), vbi_render_track_vehicle_exaggeration(tr));
     scene_draw_static(&r->sc, &r->cv, &r->ta, &r->main_view);
     draw_inset_static(r, tr);
     canvas_flush(&r->cv);
@@ -320,7 +373,7 @@ void renderer_prepare(vbi_renderer *r, const vbi_render_track *tr)
 static void draw_frame(vbi_renderer *r, const vbi_render_track *tr, const vbi_frame_state *f)
 {
     const vbi_gl *gl = &r->gl;
-    double e = vbi_render_track_exaggeration(tr);
+    double e = vbi_render_track_exaggeration(tr), ev = vbi_render_track_vehicle_exaggeration(tr);
     GLuint target = r->msaa_fbo ? r->msaa_fbo : r->fbo;
     /* start from the cached layer: a copy is far cheaper than redrawing it */
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->static_fbo);
@@ -328,8 +381,10 @@ static void draw_frame(vbi_renderer *r, const vbi_render_track *tr, const vbi_fr
     gl->BlitFramebuffer(0, 0, r->rs.width, r->rs.height, 0, 0, r->rs.width, r->rs.height,
                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
     begin_target(r, target);
-    scene_draw_moving(&r->sc, &r->cv, &r->ta, &r->main_view, f, e);
-    draw_detail(r, f, e);
+    labels_begin(&r->labels[0], r->main_view.clip);
+    vehicle_scales sk = {e, ev, renderer_followed(r, f), &r->labels[0]};
+    scene_draw_moving(&r->sc, &r->cv, &r->ta, &r->main_view, f, &sk);
+    draw_detail(r, f, e, ev);
     draw_inset_moving(r, tr, f);
     draw_readouts(r, f);
     canvas_flush(&r->cv);

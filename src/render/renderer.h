@@ -4,6 +4,7 @@
 
 #include "render/canvas.h"
 #include "render/gl_context.h"
+#include "render/labels.h"
 #include "render/scene.h"
 #include "render/text.h"
 #include "vbi/render.h"
@@ -23,6 +24,8 @@ struct vbi_renderer {
     double k; /* text and line scale, 1 at 720 px high */
     scene_view main_view;
     plot_rect header, detail_box, plot_box;
+    int follow;            /* render.follow's vehicle, or -1: the one nearest mid-span */
+    label_set labels[2];   /* the main view's and the close-up's, as last drawn */
 };
 
 /* Draws tr's unchanging layer (background, abutments, axes, the faint
@@ -34,8 +37,15 @@ vbi_status renderer_draw_prepared(vbi_renderer *r, const vbi_render_track *tr,
                                   const vbi_frame_state *f, unsigned char *rgba, char *err,
                                   size_t errsz);
 
-/* The close-up's view of frame f, displacements times e: it follows the
- * lead vehicle (for tests placing its pixels too). */
+/* The vehicle the close-up and the header follow in frame f: render.follow's,
+ * else the one on the span nearest mid-span, else the one nearest the span. */
+int renderer_followed(const vbi_renderer *r, const vbi_frame_state *f);
+
+/* The close-up's view of frame f, displacements times e: it follows
+ * renderer_followed's vehicle (for tests placing its pixels too). */
 scene_view renderer_detail_view(const vbi_renderer *r, const vbi_frame_state *f, double e);
+
+/* The labels' boxes of the last frame drawn, in view 0 (main) or 1 (close-up). */
+int renderer_label_boxes(const vbi_renderer *r, int view, const plot_rect **boxes);
 
 #endif

@@ -22,6 +22,8 @@ static const rgba8 EARTH = {238, 233, 220, 255};
 static const rgba8 HATCH = {150, 146, 136, 255};
 static const rgba8 ROAD_LINE = {120, 92, 60, 255}; /* the profile: warm, unlike deck and vehicles */
 static const rgba8 WHITE = {255, 255, 255, 255};
+static const rgba8 FAR_LANE = {170, 180, 192, 255}; /* the far lane's road line, faint */
+static const rgba8 LANE_FILL = {234, 237, 241, 255};
 
 static rgba8 rgba_of(float r, float g, float b) { return (rgba8){(unsigned char)r, (unsigned char)g, (unsigned char)b, 255}; }
 
@@ -293,13 +295,14 @@ static int simplify_polyline(float *xy, int n, float tol)
 }
 
 /* The road surface Y + z_road across the view, one sample a pixel column,
- * times the deflection's exaggeration (z down, so a bump stands up). A
+ * times the deflection's exaggeration (z down, so a bump stands up); on a
+ * smooth road, the deck's top. A
  * software rasteriser pays per segment, so samples in line within 0.2 px
  * are drawn as one segment. */
-static void draw_road_line(scene *sc, canvas *cv, const scene_view *v, const vbi_frame_state *f, double e)
+static void draw_road_line(scene *sc, canvas *cv, const scene_view *v, const vbi_frame_state *f, double e,
+                           rgba8 color, float width)
 {
     const vbi_model *m = sc->model;
-    if (m->road.profile == VBI_ROAD_SMOOTH) return;
     int c0 = (int)floorf(v->clip.x), c1 = (int)ceilf(v->clip.x + v->clip.w);
     if (c1 - c0 + 1 > SCENE_ROAD_POINTS) c1 = c0 + SCENE_ROAD_POINTS - 1;
     int n = 0;
@@ -311,7 +314,33 @@ static void draw_road_line(scene *sc, canvas *cv, const scene_view *v, const vbi
         n++;
     }
     n = simplify_polyline(sc->road_line, n, 0.2f);
-    canvas_stroke(cv, sc->road_line, n, v->detail ? 2.2f : 1.6f, ROAD_LINE, false);
+    sc->road_n = n;
+    if (width > 0) canvas_stroke(cv, sc->road_line, n, width, color, false);
+}
+
+/* The road's surface seen a little from above: a light band from the near
+ * lane's road line up to the far lane's (the same surface raised by
+ * v->lane), on which the far lane's vehicles stand. */
+static void draw_far_lane(scene *sc, canvas *cv, const scene_view *v, const vbi_frame_state *f, double e)
+{
+    draw_road_line(sc, cv, v, f, e, FAR_LANE, 0.0f); /* fills sc->road_line only */
+    int n = sc->road_n;
+    const float *p = sc->road_line;
+    for (int i = 0; i + 1 < n; i++) {
+        float q[8] = {p[2 * i], p[2 * i + 1], p[2 * i + 2], p[2 * i + 3],
+                      p[2 * i + 2], p[2 * i + 3] - v->lane, p[2 * i], p[2 * i + 1] - v->lane};
+        canvas_fill(cv, q, 4, LANE_FILL);
+    }
+    for (int i = 0; i < 2 * n; i += 2) sc->road_line[i + 1] -= v->lane;
+    canvas_stroke(cv, sc->road_line, n, 1.0f, FAR_LANE, false);
+}
+
+/* Whether any vehicle runs on the far lane. */
+static bool two_lanes(const vbi_model *m)
+{
+    for (int i = 0; i < m->n_vehicles; i++)
+        if (vehicle_far_lane(m, i)) return true;
+    return false;
 }
 
 static void begin_clip(scene *sc, canvas *cv, const scene_view *v)
@@ -343,18 +372,21 @@ void scene_draw_static(scene *sc, canvas *cv, const text_atlas *ta, const scene_
 }
 
 void scene_draw_moving(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v,
-                       const vbi_frame_state *f, double e)
+                       const vbi_frame_state *f, const vehicle_scales *k)
 {
     begin_clip(sc, cv, v);
-    draw_deck(sc, cv, v, f, e);
-    draw_road_line(sc, cv, v, f, e);
-    vehicle_draw_all(cv, ta, v, sc->model, f, e);
+    if (two_lanes(sc->model)) draw_far_lane(sc, cv, v, f, k->e);
+    draw_deck(sc, cv, v, f, k->e);
+    float width = v->detail ? 2.2f : 1.6f;
+    if (sc->model->road.profile != VBI_ROAD_SMOOTH) draw_road_line(sc, cv, v, f, k->e, ROAD_LINE, width);
+    vehicle_draw_all(cv, ta, v, sc->model, f, k);
+    labels_draw(k->labels, ta, cv);
     end_clip(sc, cv);
 }
 
 void scene_draw(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v,
-                const vbi_frame_state *f, double e)
+                const vbi_frame_state *f, const vehicle_scales *k)
 {
     scene_draw_static(sc, cv, ta, v);
-    scene_draw_moving(sc, cv, ta, v, f, e);
+    scene_draw_moving(sc, cv, ta, v, f, k);
 }

@@ -18,6 +18,7 @@ typedef struct scene_view {
     float deck_half;   /* half the deck depth, px */
     float ground;      /* px below the deck top of the ground line */
     float arrow_px;    /* length of a static-load force arrow */
+    float lane;        /* px the far lane's road line lies above the near one's */
     plot_rect clip;    /* the scissor box, px */
     bool detail;       /* the close-up: labels on springs and forces */
     bool force_arrows;
@@ -40,22 +41,26 @@ typedef struct scene {
     float qbuf[4 * 125];
     float stations[4 * 3001]; /* the strip's vertices: x and side, two a station */
     float road_line[2 * SCENE_ROAD_POINTS]; /* the profile's polyline, px */
+    int road_n;                             /* its points as last drawn */
 } scene;
 
 vbi_status scene_init(scene *sc, const vbi_gl *gl, const vbi_model *m, char *err, size_t errsz);
 void scene_destroy(scene *sc);
 
-/* Draws the crossing in state f, displacements times e, through view v
- * (scissored to v->clip). Flushes cv. */
+struct vehicle_scales;
+
+/* Draws the crossing in state f through view v (scissored to v->clip): the
+ * deck and road at k->e, the vehicles as vehicle.h says, their labels
+ * placed in k->labels and drawn. Flushes cv. */
 void scene_draw(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v,
-                const vbi_frame_state *f, double e);
+                const vbi_frame_state *f, const struct vehicle_scales *k);
 
 /* The parts that do not move (abutments, roads, ground, supports, span
  * marks), and the parts that do (deck, vehicle): a frame loop draws the
  * first once into a cached layer. scene_draw is both in order. */
 void scene_draw_static(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v);
 void scene_draw_moving(scene *sc, canvas *cv, const text_atlas *ta, const scene_view *v,
-                       const vbi_frame_state *f, double e);
+                       const vbi_frame_state *f, const struct vehicle_scales *k);
 
 /* The deflection Y(x) of state f (m, downward), as the deck shader computes it. */
 double scene_deflection(const scene *sc, const vbi_frame_state *f, double x);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "render/track.h"
+#include "render/vehicle.h"
 
 /* Points of the inset's curve over the whole run. */
 #define CURVE_POINTS 600
@@ -24,6 +25,10 @@ typedef struct lead_map {
 struct vbi_render_track {
     double step, t_end, span;
     double exaggeration; /* as set: NAN for auto */
+    double vehicle_exaggeration; /* as set: NAN for auto */
+    int n_vehicles;
+    vbi_model_vehicle vehicle[VBI_MAX_VEHICLES]; /* what the relative motion needs of each */
+    vehicle_peaks motion;  /* the largest relative motions of the frames and the curve's samples */
     long expected, n_frames;
     int modes, n_wheels, n_coords;
     lead_map lead;
@@ -76,6 +81,9 @@ vbi_status vbi_render_track_create(const vbi_model *m, const vbi_render_settings
     tr->t_end = m->t_end;
     tr->span = m->span;
     tr->exaggeration = rs->exaggeration;
+    tr->vehicle_exaggeration = rs->vehicle_exaggeration;
+    tr->n_vehicles = m->n_vehicles;
+    memcpy(tr->vehicle, m->vehicle, (size_t)m->n_vehicles * sizeof m->vehicle[0]);
     tr->expected = count;
     tr->modes = m->modes;
     tr->n_wheels = m->n_wheels;
@@ -117,6 +125,23 @@ static void note_peak(vbi_render_track *tr, const vbi_sample *s)
             if (s->on_bridge[i] && fabs(s->road[i]) > p) p = fabs(s->road[i]);
     }
     if (isfinite(p) && p > tr->peak) tr->peak = p;
+}
+
+/* Every vehicle's motion relative to the road in one state. */
+static void note_motion(vbi_render_track *tr, const vbi_frame_wheel *wheels, const double *coords)
+{
+    for (int i = 0; i < tr->n_vehicles; i++) vehicle_note_peaks(&tr->vehicle[i], wheels, coords, &tr->motion);
+}
+
+/* The same of a sample between frames, when it carries the wheels and state. */
+static void note_sample_motion(vbi_render_track *tr, const vbi_sample *s)
+{
+    if (!s->wheels || !s->state || s->n_wheels < tr->n_wheels) return;
+    vbi_frame_wheel wheels[VBI_MAX_WHEELS];
+    for (int w = 0; w < tr->n_wheels && w < VBI_MAX_WHEELS; w++)
+        wheels[w] = (vbi_frame_wheel){.x = s->wheels[w].x, .road = s->wheels[w].road,
+                                      .mass_displacement = s->wheels[w].mass_displacement};
+    note_motion(tr, wheels, s->state);
 }
 
 /* The wheels and coordinates of a sample that has none: the lead vehicle's
@@ -183,6 +208,7 @@ static int add_frame(vbi_render_track *tr, const vbi_sample *s)
                tr->coords + k * (size_t)tr->n_coords, tr->wheels + k * (size_t)tr->n_wheels, s);
     tr->n_frames++;
     note_peak(tr, s);
+    note_motion(tr, tr->frames[k].wheels, tr->frames[k].coords);
     return 0;
 }
 
@@ -203,6 +229,7 @@ static int add_curve(vbi_render_track *tr, const vbi_sample *s, char *msg, size_
     tr->curve_w[tr->n_curve] = s->w_mid;
     tr->n_curve++;
     note_peak(tr, s);
+    note_sample_motion(tr, s);
     return 0;
 }
 
@@ -226,6 +253,7 @@ static int still_sampler(void *user, const vbi_sample *s, char *msg, size_t msgs
     if (!tr->have_still && fabs(s->t - tr->still_t) <= 1e-9 * fmax(1.0, fabs(tr->still_t))) {
         copy_state(tr, &tr->still, tr->still_q, tr->still_coords, tr->still_wheels, s);
         tr->have_still = true;
+        note_motion(tr, tr->still_wheels, tr->still_coords);
     }
     return 0;
 }
@@ -297,6 +325,14 @@ double vbi_render_track_exaggeration(const vbi_render_track *tr)
     if (!(tr->peak > 0)) return 1.0;
     double e = nice_floor(0.05 * tr->span / tr->peak);
     return e < 1.0 ? 1.0 : e;
+}
+
+double vbi_render_track_vehicle_exaggeration(const vbi_render_track *tr)
+{
+    if (isfinite(tr->vehicle_exaggeration) && tr->vehicle_exaggeration > 0) return tr->vehicle_exaggeration;
+    double e = vbi_render_track_exaggeration(tr), limit = vehicle_motion_limit(&tr->motion);
+    /* never livelier than the deck, which would make noise look like motion */
+    return limit >= e ? e : nice_floor(limit);
 }
 
 long render_track_curve(const vbi_render_track *tr, const double **t, const double **w)

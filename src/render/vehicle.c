@@ -1,28 +1,10 @@
-/* The vehicles in side elevation. Geometry of the drawing (wheel radius,
- * spring lengths, body size) is schematic: the model has no such
- * dimensions, only masses, springs and the axle spacing. */
+/* The vehicles in side elevation, drawn where vehicle_pose.c puts them:
+ * springs, dampers, wheels, bodies, force arrows and their labels. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "render/vehicle.h"
-
-#define PI 3.14159265358979323846
-
-/* schematic dimensions, m */
-#define WHEEL_R 0.42
-#define TYRE_LEN 0.55
-#define SUSP_LEN 0.8
-#define BODY_H 1.25
-#define OVERHANG_REAR 1.0
-#define OVERHANG_FRONT 1.15
-#define QUARTER_HALF_LEN 1.3 /* quarter car body: this far behind and ahead of its axle */
-#define PAD_HALF_W 0.3       /* sprung mass: its contact pad */
-#define PAD_H 0.14
-#define SPRUNG_LEN 1.0       /* its spring, pad to body */
-#define SPRUNG_HALF_LEN 0.9
-#define SPRUNG_BODY_H 1.0
-#define FORCE_LEN 2.2        /* a moving force's arrow */
+#include "render/vehicle_pose.h"
 
 static const rgba8 INK = {35, 40, 48, 255};
 static const rgba8 MUTED = {105, 110, 120, 255};
@@ -34,7 +16,12 @@ static const rgba8 SPRING = {30, 34, 40, 255};
 static const rgba8 FORCE = {196, 40, 44, 255};
 static const rgba8 WHITE = {255, 255, 255, 255};
 
+/* the far lane's vehicles: this share of white mixed into every colour */
+#define FAR_FADE 0.55f
+
 static float clampf(float x, float lo, float hi) { return x < lo ? lo : x > hi ? hi : x; }
+
+/* ---- drawing one vehicle ---------------------------------------------------- */
 
 /* One vehicle being drawn. */
 typedef struct drawing {
@@ -45,16 +32,38 @@ typedef struct drawing {
     int index;
     const vbi_model_vehicle *veh;
     const vbi_frame_state *f;
-    double e;
-    float lw;     /* stroke width */
-    double w_max; /* the largest static wheel load: the force arrows' scale */
+    double e, ev;
+    float lw;       /* stroke width */
+    double w_max;   /* the largest static wheel load: the force arrows' scale */
+    float fade;     /* share of white mixed in (the far lane) */
+    float raised;   /* px its lane lies above the deck's front edge */
+    int priority;   /* of its labels */
+    label_set *labels;
 } drawing;
 
-/* ---- parts ------------------------------------------------------------------ */
+static rgba8 tint(const drawing *d, rgba8 c)
+{
+    float f = d->fade;
+    return (rgba8){(unsigned char)lroundf(c.r + f * (255 - c.r)), (unsigned char)lroundf(c.g + f * (255 - c.g)),
+                   (unsigned char)lroundf(c.b + f * (255 - c.b)), c.a};
+}
+
+/* Height of one line of labels in style st, px. */
+static float line_height(const text_atlas *ta, int st)
+{
+    return (float)ta->styles[st].ascender + 0.28f * (float)ta->styles[st].px + 3.0f;
+}
+
+/* A label over the vehicle: first just above y, then one line higher each time. */
+static void label_above(const drawing *d, int style, rgba8 c, const char *text, float x, float y)
+{
+    label *l = labels_add(d->labels, style, d->priority, tint(d, c), text, x, y, 0.5f);
+    float lh = line_height(d->ta, TEXT_SMALL);
+    for (int k = 1; l && k < LABEL_SPOTS; k++) labels_spot(l, x, y - (float)k * lh, 0.5f);
+}
 
 /* A coil spring from a to b (px): straight leads, then `coils` zigzags. */
-static void draw_spring(canvas *cv, float ax, float ay, float bx, float by, float width, int coils,
-                        float lw)
+static void draw_spring(const drawing *d, float ax, float ay, float bx, float by, float width, int coils)
 {
     float dx = bx - ax, dy = by - ay, len = sqrtf(dx * dx + dy * dy);
     if (len < 1) return;
@@ -71,29 +80,29 @@ static void draw_spring(canvas *cv, float ax, float ay, float bx, float by, floa
     }
     pts[n++] = ax + ux * (len - lead); pts[n++] = ay + uy * (len - lead);
     pts[n++] = bx; pts[n++] = by;
-    canvas_stroke(cv, pts, n / 2, lw, SPRING, false);
+    canvas_stroke(d->cv, pts, n / 2, d->lw, tint(d, SPRING), false);
 }
 
 /* A dashpot from a (bottom, cylinder) to b (top, rod); rest length rest px.
- * The piston stays inside the cylinder however far the exaggerated
- * suspension stretches: the rod simply grows. */
-static void draw_damper(canvas *cv, float ax, float ay, float bx, float by, float width, float rest,
-                        float lw)
+ * The piston stays inside the cylinder however far the suspension
+ * stretches: the rod simply grows. */
+static void draw_damper(const drawing *d, float ax, float ay, float bx, float by, float width, float rest)
 {
-    float dx = bx - ax, dy = by - ay, len = sqrtf(dx * dx + dy * dy);
+    float dx = bx - ax, dy = by - ay, len = sqrtf(dx * dx + dy * dy), lw = d->lw;
     if (len < 1) return;
+    rgba8 c = tint(d, SPRING);
     float ux = dx / len, uy = dy / len, nx = -uy * 0.5f * width, ny = ux * 0.5f * width;
     float cyl = 0.5f * rest;
     float c0x = ax + ux * 0.1f * rest, c0y = ay + uy * 0.1f * rest;
     float c1x = ax + ux * cyl, c1y = ay + uy * cyl;
     float cup[8] = {c1x + nx, c1y + ny, c0x + nx, c0y + ny, c0x - nx, c0y - ny, c1x - nx, c1y - ny};
-    canvas_line(cv, ax, ay, c0x, c0y, lw, SPRING);
-    canvas_stroke(cv, cup, 4, lw, SPRING, false);
+    canvas_line(d->cv, ax, ay, c0x, c0y, lw, c);
+    canvas_stroke(d->cv, cup, 4, lw, c, false);
     float piston = clampf(len - 0.62f * rest, 0.18f * rest, cyl - 0.06f * rest);
     if (piston > len) piston = len;
     float px = ax + ux * piston, py = ay + uy * piston;
-    canvas_line(cv, bx, by, px, py, lw, SPRING);
-    canvas_line(cv, px + 0.8f * nx, py + 0.8f * ny, px - 0.8f * nx, py - 0.8f * ny, 1.4f * lw, SPRING);
+    canvas_line(d->cv, bx, by, px, py, lw, c);
+    canvas_line(d->cv, px + 0.8f * nx, py + 0.8f * ny, px - 0.8f * nx, py - 0.8f * ny, 1.4f * lw, c);
 }
 
 /* A suspension from (x, bottom) up to (tx, ty): spring and damper side by
@@ -103,74 +112,51 @@ static void draw_suspension(const drawing *d, float x, float bottom, float tx, f
 {
     float s = d->v->s, o = 0.22f * s, w = fmaxf(0.26f * s, 3.0f);
     if (d->v->detail) {
-        draw_spring(d->cv, x - o, bottom, tx - o, ty, w, 6, d->lw);
-        draw_damper(d->cv, x + o, bottom, tx + o, ty, 0.8f * w, rest, d->lw);
+        draw_spring(d, x - o, bottom, tx - o, ty, w, 6);
+        draw_damper(d, x + o, bottom, tx + o, ty, 0.8f * w, rest);
     } else {
-        draw_spring(d->cv, x, bottom, tx, ty, w, 3, d->lw);
+        draw_spring(d, x, bottom, tx, ty, w, 3);
     }
 }
 
-static void draw_wheel(canvas *cv, float cx, float cy, float r, double angle)
+static void draw_wheel(const drawing *d, float cx, float cy, float r, double angle)
 {
-    canvas_disc(cv, cx, cy, r, TYRE);
+    rgba8 tyre = tint(d, TYRE);
+    canvas_disc(d->cv, cx, cy, r, tyre);
     if (r < 3) return;
-    canvas_disc(cv, cx, cy, 0.64f * r, RIM);
+    canvas_disc(d->cv, cx, cy, 0.64f * r, tint(d, RIM));
     /* spokes show the rolling: rotation = distance travelled / radius */
     float lw = fmaxf(0.09f * r, 1.0f);
     for (int k = 0; k < 3; k++) {
         double a = angle + k * 2.0 * PI / 3.0;
-        canvas_line(cv, cx, cy, cx + 0.6f * r * (float)cos(a), cy + 0.6f * r * (float)sin(a), lw, TYRE);
+        canvas_line(d->cv, cx, cy, cx + 0.6f * r * (float)cos(a), cy + 0.6f * r * (float)sin(a), lw, tyre);
     }
-    canvas_disc(cv, cx, cy, 0.17f * r, TYRE);
+    canvas_disc(d->cv, cx, cy, 0.17f * r, tyre);
 }
 
-/* Point of the body at (dx forward, dh up from its underside) in px, pitched
- * by phi (nose down +); forward is the direction of travel, so a -x
- * vehicle's drawing is mirrored. */
-typedef struct body_frame {
-    float cx, cy, s, c, sn;
-    double dir;
-} body_frame;
-
-static body_frame body_at(const scene_view *v, double dir, double x, double d, double h, double phi)
+/* The body, and in the close-up a window at its front for orientation. */
+static void draw_body(const drawing *d, const pose *p, bool window)
 {
-    /* on screen, nose down turns a +x body clockwise and a -x body anticlockwise */
-    return (body_frame){scene_px(v, x), scene_py(v, d, h), v->s, (float)cos(phi),
-                        (float)sin(dir * phi), dir};
-}
-
-static void body_point(const body_frame *b, double dx, double dh, float *x, float *y)
-{
-    float X = b->s * (float)(b->dir * dx), Y = -b->s * (float)dh;
-    *x = b->cx + X * b->c - Y * b->sn;
-    *y = b->cy + X * b->sn + Y * b->c;
-}
-
-/* The body from l0 to l1 (m forward of its reference point), height h, and
- * in the close-up a window at its front for orientation. */
-static void draw_body(const drawing *d, const body_frame *b, double l0, double l1, double h,
-                      bool window)
-{
-    float p[8];
-    body_point(b, l0, 0, &p[0], &p[1]);
-    body_point(b, l1, 0, &p[2], &p[3]);
-    body_point(b, l1, h, &p[4], &p[5]);
-    body_point(b, l0, h, &p[6], &p[7]);
-    canvas_fill(d->cv, p, 4, BODY);
-    canvas_stroke(d->cv, p, 4, 1.3f * d->lw, INK, true);
+    float c[8];
+    pose_body_corners(p, c);
+    canvas_fill(d->cv, c, 4, tint(d, BODY));
+    canvas_stroke(d->cv, c, 4, 1.3f * d->lw, tint(d, INK), true);
     if (!d->v->detail || !window) return;
+    const body_frame *b = &p->b;
+    double l1 = p->l1, h = p->h;
     float w[8];
     body_point(b, l1 - 0.25, 0.55, &w[0], &w[1]);
     body_point(b, l1 - 0.25, h - 0.2, &w[2], &w[3]);
     body_point(b, l1 - 1.0, h - 0.2, &w[4], &w[5]);
     body_point(b, l1 - 1.0, 0.55, &w[6], &w[7]);
-    canvas_fill(d->cv, w, 4, WINDOW);
-    canvas_stroke(d->cv, w, 4, 1.0f, INK, true);
+    canvas_fill(d->cv, w, 4, tint(d, WINDOW));
+    canvas_stroke(d->cv, w, 4, 1.0f, tint(d, INK), true);
 }
 
-static void draw_cg(canvas *cv, float x, float y, float r)
+static void draw_cg(const drawing *d, float x, float y, float r)
 {
-    canvas_disc(cv, x, y, r, WHITE);
+    rgba8 ink = tint(d, INK);
+    canvas_disc(d->cv, x, y, r, WHITE);
     for (int q = 0; q < 4; q += 2) {
         float p[2 * 10];
         p[0] = x; p[1] = y;
@@ -179,42 +165,48 @@ static void draw_cg(canvas *cv, float x, float y, float r)
             p[2 + 2 * i] = x + r * (float)cos(a);
             p[3 + 2 * i] = y - r * (float)sin(a);
         }
-        canvas_fill(cv, p, 10, INK);
+        canvas_fill(d->cv, p, 10, ink);
     }
-    canvas_circle(cv, x, y, r, 1.0f, INK);
+    canvas_circle(d->cv, x, y, r, 1.0f, ink);
 }
 
-/* The centre-of-gravity mark at half height, its label in the close-up (to
- * the right, or behind the mark, clear of a short body's window), and above
- * the body the vehicle's name and whether it has stopped. */
-static void draw_marks(const drawing *d, const body_frame *b, double h, const char *cg_label,
-                       bool label_behind)
+/* Whether vehicle i stands still at the frame's time. */
+static bool stopped_at(const vbi_model *m, int i, double t)
+{
+    double x, speed, accel;
+    vbi_vehicle_motion_at(m, i, t, &x, &speed, &accel);
+    return speed == 0.0 && accel == 0.0;
+}
+
+/* The centre-of-gravity mark at half height with its label in the close-up
+ * (to the right, or behind the mark, clear of a short body's window), and
+ * above the body the vehicle's name, whether it has stopped, and in the
+ * close-up, for a half car that brakes or accelerates with h = 0, that the
+ * model transfers no load between its axles. */
+static void draw_marks(const drawing *d, const pose *p, const char *cg_label, bool label_behind)
 {
     float gx, gy, s = d->v->s;
-    body_point(b, 0, 0.5 * h, &gx, &gy);
-    draw_cg(d->cv, gx, gy, fmaxf(0.17f * s, 2.5f));
+    body_point(&p->b, 0, 0.5 * p->h, &gx, &gy);
+    draw_cg(d, gx, gy, fmaxf(0.17f * s, 2.5f));
     if (d->v->detail) {
-        float back = label_behind ? (float)-b->dir : 1.0f;
-        text_draw(d->ta, d->cv, TEXT_SMALL, gx + back * 0.3f * s, gy + 4, cg_label, INK,
-                  back < 0 ? 1.0f : 0.0f);
+        float back = label_behind ? (float)-p->b.dir : 1.0f;
+        label *l = labels_add(d->labels, TEXT_SMALL, d->priority, tint(d, INK), cg_label,
+                              gx + back * 0.3f * s, gy + 4, back < 0 ? 1.0f : 0.0f);
+        labels_spot(l, gx - back * 0.3f * s, gy + 4, back < 0 ? 0.0f : 1.0f);
     }
+    float c[8];
+    pose_body_corners(p, c);
     float sx, sy;
-    body_point(b, 0, h, &sx, &sy);
-    if (d->veh->name[0]) {
-        text_draw(d->ta, d->cv, TEXT_SMALL, sx, sy - 5, d->veh->name, MUTED, 0.5f);
-        sy -= 14;
-    }
-    bool stopped = d->f->kin.stopped;
-    if (d->index > 0) {
-        double x, speed, accel;
-        vbi_vehicle_motion_at(d->m, d->index, d->f->t, &x, &speed, &accel);
-        stopped = speed == 0.0 && accel == 0.0;
-    }
-    if (stopped) text_draw(d->ta, d->cv, TEXT_NORMAL, sx, sy - 8, "stopped", FORCE, 0.5f);
+    body_point(&p->b, 0, p->h, &sx, &sy);
+    sy = fminf(sy, fminf(c[5], c[7])) - 5; /* clear of the higher top corner */
+    if (d->veh->name[0]) label_above(d, TEXT_SMALL, MUTED, d->veh->name, sx, sy);
+    if (stopped_at(d->m, d->index, d->f->t)) label_above(d, TEXT_NORMAL, FORCE, "stopped", sx, sy);
+    if (d->v->detail && vbi_vehicle_no_load_transfer(d->m, d->index, 0.0, d->f->t))
+        label_above(d, TEXT_SMALL, MUTED, "no load transfer (h = 0)", sx, sy);
 }
 
-/* The contact-force arrow of wheel w below the deck, y0 at its top: down for
- * a push, its length arrow_px at the largest static load. */
+/* The contact-force arrow of wheel w from its contact point (x, y0) down
+ * for a push, its length arrow_px at the largest static load. */
 static void draw_force(const drawing *d, int w, float x, float y0)
 {
     const vbi_model *m = d->m;
@@ -223,10 +215,11 @@ static void draw_force(const drawing *d, int w, float x, float y0)
     float len = v->arrow_px * (float)(P / d->w_max);
     float head = clampf(0.28f * fabsf(len), 3.0f, 9.0f), lw = v->detail ? 2.0f : 1.5f;
     float tip = y0 + len;
-    canvas_line(d->cv, x, y0, x, tip - (len > 0 ? head : -head), lw, FORCE);
+    rgba8 c = tint(d, FORCE);
+    canvas_line(d->cv, x, y0, x, tip - (len > 0 ? head : -head), lw, c);
     float sg = len > 0 ? 1.0f : -1.0f;
     float p[6] = {x, tip, x - 0.45f * head, tip - sg * head, x + 0.45f * head, tip - sg * head};
-    canvas_fill(d->cv, p, 3, FORCE);
+    canvas_fill(d->cv, p, 3, c);
     if (!v->detail) return;
     /* an unnamed lone half car keeps the paper's P_r and P_f */
     char name[VBI_WHEEL_NAME_SIZE + 4], buf[VBI_WHEEL_NAME_SIZE + 64];
@@ -238,35 +231,40 @@ static void draw_force(const drawing *d, int w, float x, float y0)
     else
         snprintf(name, sizeof name, "P");
     snprintf(buf, sizeof buf, "%s = %.1f kN", name, P / 1000.0);
-    text_draw(d->ta, d->cv, TEXT_SMALL, x + 6, y0 + 0.5f * len + 4, buf, FORCE, 0);
+    /* beside the shaft's end, below the deck, then the other side, then further along it */
+    float lh = line_height(d->ta, TEXT_SMALL);
+    float asc = (float)d->ta->styles[TEXT_SMALL].ascender;
+    float y = len > 0 ? fmaxf(tip - 2, y0 + d->raised + 2 * v->deck_half + asc + 3) : tip + asc + 2;
+    label *l = labels_add(d->labels, TEXT_SMALL, d->priority, c, buf, x + 6, y, 0);
+    labels_spot(l, x - 6, y, 1);
+    for (int k = 1; k <= 4; k++) {
+        float dy = (float)((k + 1) / 2) * lh * (k % 2 ? -1.0f : 1.0f);
+        labels_spot(l, x + 6, y + dy, 0);
+        labels_spot(l, x - 6, y + dy, 1);
+    }
 }
 
-static void maybe_force(const drawing *d, int w, float x)
+static void maybe_force(const drawing *d, const pose *p, int i)
 {
-    if (d->v->force_arrows)
-        draw_force(d, w, x, scene_py(d->v, d->e * d->f->wheels[w].road, 0) + 2 * d->v->deck_half + 4);
+    if (d->v->force_arrows) draw_force(d, p->first + i, p->x[i], p->contact[i]);
 }
 
-/* Tyre spring, wheel, suspension and axle plate of wheel w, the suspension
- * reaching the body at dx forward of its reference point. */
-static void draw_axle(const drawing *d, int w, const body_frame *b, double dx, double angle)
+/* Tyre spring, wheel, suspension and axle plate of the pose's wheel i. */
+static void draw_axle(const drawing *d, const pose *p, int i, double angle)
 {
     const scene_view *v = d->v;
-    const vbi_frame_wheel *W = &d->f->wheels[w];
-    float s = v->s, lw = d->lw;
-    float x = scene_px(v, W->x), ry = scene_py(v, d->e * W->road, 0);
-    float ay = scene_py(v, d->e * W->mass_displacement, TYRE_LEN + WHEEL_R);
+    float s = v->s, x = p->x[i], ry = p->contact[i], ay = p->axle[i];
     float r = (float)(WHEEL_R * s);
     /* tyre spring from the contact point up to the wheel */
-    draw_spring(d->cv, x, ry, x, ay + r, fmaxf(0.3f * s, 3.0f), v->detail ? 4 : 2, lw);
-    canvas_disc(d->cv, x, ry, fmaxf(0.06f * s, 1.3f), INK);
-    draw_wheel(d->cv, x, ay, r, angle);
+    draw_spring(d, x, ry, x, ay + r, fmaxf(0.3f * s, 3.0f), v->detail ? 4 : 2);
+    canvas_disc(d->cv, x, ry, fmaxf(0.06f * s, 1.3f), tint(d, INK));
+    draw_wheel(d, x, ay, r, angle);
     float tx, ty, top = ay - r;
-    body_point(b, dx, 0, &tx, &ty);
+    body_point(&p->b, p->attach[i], 0, &tx, &ty);
     draw_suspension(d, x, top, tx, ty, (float)(SUSP_LEN * s));
     float o = 0.22f * s;
-    canvas_line(d->cv, x - 1.7f * o, top, x + 1.7f * o, top, 1.6f * lw, INK);
-    maybe_force(d, w, x);
+    canvas_line(d->cv, x - 1.7f * o, top, x + 1.7f * o, top, 1.6f * d->lw, tint(d, INK));
+    maybe_force(d, p, i);
 }
 
 /* Wheel rotation: distance rolled along x since t = 0 over the radius (a
@@ -281,85 +279,53 @@ static double wheel_angle(const drawing *d)
 /* ---- the kinds ------------------------------------------------------------- */
 
 /* MODEL.md's half car: the body pitched about its centre of gravity, d_r
- * behind it the rear axle and d_f ahead the front. */
-static void draw_half_car(const drawing *d)
+ * behind it the rear axle and d_f ahead the front; a quarter car's body on
+ * one axle, bouncing without pitch. */
+static void draw_car(const drawing *d, const pose *p)
 {
-    const vbi_model_vehicle *veh = d->veh;
-    const vbi_frame_state *f = d->f;
-    double dr = veh->cg_to_rear, df = veh->cg_to_front, dir = veh->direction;
-    int rear = veh->first_wheel;
-    double xc = f->wheels[rear].x + dir * dr, phi = d->e * f->coords[veh->pitch];
-    double h0 = TYRE_LEN + 2 * WHEEL_R + SUSP_LEN; /* body underside above the deck */
-    body_frame b = body_at(d->v, dir, xc, d->e * f->coords[veh->body], h0, phi);
-    double angle = wheel_angle(d), offs[VBI_AXLES] = {-dr, df};
-    for (int i = 0; i < VBI_AXLES; i++) draw_axle(d, rear + i, &b, offs[i], angle);
-    draw_body(d, &b, -dr - OVERHANG_REAR, df + OVERHANG_FRONT, BODY_H, true);
-    draw_marks(d, &b, BODY_H, "m_b, I", false);
-}
-
-/* A body on one suspension on one axle on a tyre, bouncing without pitch. */
-static void draw_quarter_car(const drawing *d)
-{
-    const vbi_model_vehicle *veh = d->veh;
-    int w = veh->first_wheel;
-    double h0 = TYRE_LEN + 2 * WHEEL_R + SUSP_LEN;
-    body_frame b = body_at(d->v, veh->direction, d->f->wheels[w].x,
-                           d->e * d->f->coords[veh->body], h0, 0.0);
-    draw_axle(d, w, &b, 0.0, wheel_angle(d));
-    draw_body(d, &b, -QUARTER_HALF_LEN, QUARTER_HALF_LEN, BODY_H, true);
-    draw_marks(d, &b, BODY_H, "m_b", true);
+    double angle = wheel_angle(d);
+    for (int i = 0; i < p->n; i++) draw_axle(d, p, i, angle);
+    draw_body(d, p, true);
+    if (d->veh->kind == VBI_VEHICLE_HALF_CAR) draw_marks(d, p, "m_b, I", false);
+    else draw_marks(d, p, "m_b", true);
 }
 
 /* A body on a spring (and damper) whose foot, a small pad, rides the road. */
-static void draw_sprung_mass(const drawing *d)
+static void draw_sprung_mass(const drawing *d, const pose *p)
 {
-    const scene_view *v = d->v;
-    const vbi_model_vehicle *veh = d->veh;
-    int w = veh->first_wheel;
-    const vbi_frame_wheel *W = &d->f->wheels[w];
-    float s = v->s, x = scene_px(v, W->x), ry = scene_py(v, d->e * W->road, 0);
+    float s = d->v->s, x = p->x[0], ry = p->contact[0];
     float pw = fmaxf((float)PAD_HALF_W * s, 2.5f), ph = fmaxf((float)PAD_H * s, 1.5f);
-    body_frame b = body_at(v, veh->direction, W->x, d->e * W->mass_displacement, PAD_H + SPRUNG_LEN, 0.0);
     float tx, ty;
-    body_point(&b, 0, 0, &tx, &ty);
+    body_point(&p->b, 0, 0, &tx, &ty);
     draw_suspension(d, x, ry - ph, tx, ty, (float)(SPRUNG_LEN * s));
     float pad[8] = {x - pw, ry, x + pw, ry, x + 0.7f * pw, ry - ph, x - 0.7f * pw, ry - ph};
-    canvas_fill(d->cv, pad, 4, TYRE);
+    canvas_fill(d->cv, pad, 4, tint(d, TYRE));
     /* no front to show: it is the same either way */
-    draw_body(d, &b, -SPRUNG_HALF_LEN, SPRUNG_HALF_LEN, SPRUNG_BODY_H, false);
-    draw_marks(d, &b, SPRUNG_BODY_H, "m", false);
-    maybe_force(d, w, x);
+    draw_body(d, p, false);
+    draw_marks(d, p, "m", false);
+    maybe_force(d, p, 0);
 }
 
 /* A constant force: an arrow down onto the road, labelled with its weight. */
-static void draw_moving_force(const drawing *d)
+static void draw_moving_force(const drawing *d, const pose *p)
 {
-    const scene_view *v = d->v;
     const vbi_model_vehicle *veh = d->veh;
-    int w = veh->first_wheel;
-    const vbi_frame_wheel *W = &d->f->wheels[w];
-    float x = scene_px(v, W->x), tip = scene_py(v, d->e * W->road, 0);
-    float len = fmaxf((float)FORCE_LEN * v->s, 24.0f), lw = v->detail ? 3.0f : 2.0f;
+    float x = p->x[0], tip = p->contact[0];
+    float len = pose_force_arrow_len(d->v), lw = d->v->detail ? 3.0f : 2.0f;
     float head = clampf(0.3f * len, 6.0f, 16.0f), top = tip - len;
-    canvas_line(d->cv, x, top, x, tip - head, lw, FORCE);
-    float p[6] = {x, tip, x - 0.4f * head, tip - head, x + 0.4f * head, tip - head};
-    canvas_fill(d->cv, p, 3, FORCE);
+    rgba8 c = tint(d, FORCE);
+    canvas_line(d->cv, x, top, x, tip - head, lw, c);
+    float a[6] = {x, tip, x - 0.4f * head, tip - head, x + 0.4f * head, tip - head};
+    canvas_fill(d->cv, a, 3, c);
     char buf[VBI_NAME_SIZE + 64];
-    double kn = d->m->wheel[w].static_load / 1000.0;
+    double kn = d->m->wheel[p->first].static_load / 1000.0;
     if (veh->name[0]) snprintf(buf, sizeof buf, "%s %.1f kN", veh->name, kn);
     else snprintf(buf, sizeof buf, "%.1f kN", kn);
-    text_draw(d->ta, d->cv, TEXT_SMALL, x, top - 4, buf, FORCE, 0.5f);
-    maybe_force(d, w, x);
+    /* its arrow is its contact force: no second one */
+    label_above(d, TEXT_SMALL, FORCE, buf, x, top - 4);
 }
 
 /* ---- all of them ------------------------------------------------------------ */
-
-double vehicle_centre_x(const vbi_model *m, int i, const vbi_frame_state *f)
-{
-    const vbi_model_vehicle *veh = &m->vehicle[i];
-    double x = f->wheels[veh->first_wheel].x;
-    return veh->kind == VBI_VEHICLE_HALF_CAR ? x + veh->direction * veh->cg_to_rear : x;
-}
 
 /* Whether anything of vehicle veh can fall inside the view: its wheels'
  * span, with room for the body, labels and arrows. */
@@ -377,21 +343,31 @@ static bool in_view(const scene_view *v, const vbi_model_vehicle *veh, const vbi
 }
 
 void vehicle_draw_all(canvas *cv, const text_atlas *ta, const scene_view *v, const vbi_model *m,
-                      const vbi_frame_state *f, double e)
+                      const vbi_frame_state *f, const vehicle_scales *k)
 {
     if (!f->wheels || f->n_wheels < m->n_wheels || f->n_coords < m->n_dofs) return;
     double w_max = 0.0;
     for (int w = 0; w < m->n_wheels; w++) w_max = fmax(w_max, m->wheel[w].static_load);
     if (!(w_max > 0)) w_max = 1.0;
-    for (int i = 0; i < m->n_vehicles; i++) {
-        const vbi_model_vehicle *veh = &m->vehicle[i];
-        if (!in_view(v, veh, f)) continue;
-        drawing d = {cv, ta, v, m, i, veh, f, e, v->detail ? 1.6f : 1.0f, w_max};
-        switch (veh->kind) {
-        case VBI_VEHICLE_HALF_CAR: draw_half_car(&d); break;
-        case VBI_VEHICLE_QUARTER_CAR: draw_quarter_car(&d); break;
-        case VBI_VEHICLE_SPRUNG_MASS: draw_sprung_mass(&d); break;
-        case VBI_VEHICLE_MOVING_FORCE: draw_moving_force(&d); break;
+    /* the far lane first, so the near lane's vehicles pass in front of it */
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < m->n_vehicles; i++) {
+            bool far = vehicle_far_lane(m, i);
+            if (far != (pass == 0)) continue;
+            const vbi_model_vehicle *veh = &m->vehicle[i];
+            scene_view lane = vehicle_view(v, m, i);
+            if (!in_view(&lane, veh, f)) continue;
+            /* the close-up's own vehicle keeps its colours on either lane */
+            bool faded = far && !(v->detail && i == k->follow);
+            drawing d = {cv, ta, &lane, m, i, veh, f, k->e, k->ev, v->detail ? 1.6f : 1.0f, w_max,
+                         faded ? FAR_FADE : 0.0f, far ? v->lane : 0.0f, i == k->follow ? 0 : 1, k->labels};
+            pose p;
+            pose_of(&lane, veh, f, k->e, k->ev, &p);
+            switch (veh->kind) {
+            case VBI_VEHICLE_HALF_CAR:
+            case VBI_VEHICLE_QUARTER_CAR: draw_car(&d, &p); break;
+            case VBI_VEHICLE_SPRUNG_MASS: draw_sprung_mass(&d, &p); break;
+            case VBI_VEHICLE_MOVING_FORCE: draw_moving_force(&d, &p); break;
+            }
         }
-    }
 }

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "render/renderer.h"
+#include "render/vehicle.h"
 #include "render_test.h"
 #include "vbi/image.h"
 #include "vbi/render.h"
@@ -83,6 +84,10 @@ static bool draw_case(drawn *d, const char *name, const char *ini, const char *c
     snprintf(set, sizeof set, "render.backend=%s", backend);
     CHECK(vbi_case_set(&d->c, set, err, sizeof err) == VBI_OK, "%s", err);
     d->c.render.exaggeration = E;
+    /* the vehicles' own motion at the same factor: an axle is then drawn at
+     * E u, as e r + ev (u - r) with e = ev (tests/render/test_frames.c
+     * checks the two factors apart) */
+    d->c.render.vehicle_exaggeration = E;
     d->c.motion.t_end = t + 0.1;
     vbi_status st = vbi_case_validate(&d->c, err, sizeof err);
     CHECK(st == VBI_OK, "%s: %s", name, err);
@@ -164,13 +169,17 @@ static double outline_centre(const drawn *d, double x, double y, int reach)
     return l < 0 || r < 0 ? NAN : 0.5 * (l + r) + 0.5;
 }
 
-/* A wheel's tyre around its axle at x, in the main view. */
+/* A wheel's tyre around its axle at x, in the main view; a far lane's
+ * vehicle (traffic both ways, this one toward -x) is drawn lane px higher and
+ * lighter. */
 static void check_wheel(const drawn *d, const char *what, int w)
 {
     const vbi_frame_wheel *W = &d->f->wheels[w];
+    bool far = vehicle_far_lane(&d->m, d->m.wheel[w].vehicle);
     double ax, ay;
     main_px(d, W->x, W->mass_displacement, AXLE_H, &ax, &ay);
-    double c = dark_centre(d, ax, ay, 12, 150);
+    if (far) ay -= d->r->main_view.lane;
+    double c = dark_centre(d, ax, ay, 12, far ? 70 : 150);
     CHECK(fabs(c - ax) <= 2.0, "%s: wheel %d (%s) centre at x %g px, expected %g", what, w,
           d->m.wheel[w].name, c, ax);
 }
@@ -258,12 +267,15 @@ static void moving_force(void)
 static void opposite_half_cars(void)
 {
     /* the lead travels toward -x from the right support; the other toward +x */
-    const char *ini = "[vehicle.west]\ndirection = -x\nfront_start = 100\n\n"
+    const char *ini = "[render]\nfollow = west\n\n"
+                      "[vehicle.west]\ndirection = -x\nfront_start = 100\n\n"
                       "[vehicle.east]\ndirection = +x\nfront_start = 0\n";
     drawn d;
     if (draw_case(&d, "opposite", ini, NULL, 1.0)) {
         CHECK(d.m.n_vehicles == 2 && d.m.n_wheels == 4, "two half cars, four wheels");
         CHECK(d.m.vehicle[0].direction == -1 && d.m.vehicle[1].direction == 1, "west -x, east +x");
+        CHECK(vehicle_far_lane(&d.m, 0) && !vehicle_far_lane(&d.m, 1), "west on the far lane");
+        CHECK(renderer_followed(d.r, d.f) == 0, "render.follow = west");
         for (int w = 0; w < d.m.n_wheels; w++) check_wheel(&d, "opposite half cars", w);
         /* the lead's close-up: its cab window lies ahead of its centre of
          * gravity, toward -x */

@@ -1,0 +1,207 @@
+/* A vehicle's motion relative to the road under it, the auto factor's
+ * limits, and where its parts go in a view (vehicle_pose.h). */
+#include <math.h>
+#include <string.h>
+
+#include "render/vehicle_pose.h"
+
+/* the auto vehicle factor keeps the drawn relative pitch within this, rad */
+#define PITCH_LIMIT (4.0 * PI / 180.0)
+
+/* ---- motion relative to the road ------------------------------------------ */
+
+/* A vehicle's motion relative to the road under it (MODEL.md's coordinates:
+ * down positive, pitch nose down positive). The chord is the straight line
+ * through a half car's two contact points; its slope (r_f - r_r)/lambda is
+ * the pitch the body would have riding rigidly on that road. */
+typedef struct relative {
+    int n;               /* wheels */
+    double tyre[2];      /* u_i - r_i */
+    double susp[2];      /* z_i - u_i; a sprung mass: u - r */
+    double bounce;       /* body below the road under its reference point */
+    double pitch;        /* theta - chord */
+    double chord;        /* the chord's slope (0 for one wheel) */
+    double road;         /* the chord's height at the reference point (r for one wheel) */
+} relative;
+
+static void relative_of(const vbi_model_vehicle *veh, const vbi_frame_wheel *W, const double *q,
+                        relative *r)
+{
+    memset(r, 0, sizeof *r);
+    const vbi_frame_wheel *w0 = &W[veh->first_wheel];
+    switch (veh->kind) {
+    case VBI_VEHICLE_HALF_CAR: {
+        double dr = veh->cg_to_rear, df = veh->cg_to_front, lam = dr + df;
+        double ub = q[veh->body], th = q[veh->pitch], z[2] = {ub - dr * th, ub + df * th};
+        r->n = 2;
+        r->chord = (w0[1].road - w0[0].road) / lam;
+        r->road = (df * w0[0].road + dr * w0[1].road) / lam;
+        r->bounce = ub - r->road;
+        r->pitch = th - r->chord;
+        for (int i = 0; i < 2; i++) {
+            r->tyre[i] = w0[i].mass_displacement - w0[i].road;
+            r->susp[i] = z[i] - w0[i].mass_displacement;
+        }
+        break;
+    }
+    case VBI_VEHICLE_QUARTER_CAR:
+        r->n = 1;
+        r->road = w0->road;
+        r->bounce = q[veh->body] - w0->road;
+        r->tyre[0] = w0->mass_displacement - w0->road;
+        r->susp[0] = q[veh->body] - w0->mass_displacement;
+        break;
+    case VBI_VEHICLE_SPRUNG_MASS:
+        r->n = 1;
+        r->road = w0->road;
+        r->susp[0] = w0->mass_displacement - w0->road;
+        break;
+    case VBI_VEHICLE_MOVING_FORCE:
+        r->n = 1;
+        r->road = w0->road;
+        break;
+    }
+}
+
+void vehicle_note_peaks(const vbi_model_vehicle *veh, const vbi_frame_wheel *wheels,
+                        const double *coords, vehicle_peaks *p)
+{
+    for (int w = veh->first_wheel; w < veh->first_wheel + veh->n_wheels; w++)
+        if (!isfinite(wheels[w].x)) return;
+    relative r;
+    relative_of(veh, wheels, coords, &r);
+    for (int i = 0; i < r.n; i++) {
+        if (fabs(r.tyre[i]) > p->tyre) p->tyre = fabs(r.tyre[i]);
+        if (fabs(r.susp[i]) > p->suspension) p->suspension = fabs(r.susp[i]);
+    }
+    if (fabs(r.bounce) > p->bounce) p->bounce = fabs(r.bounce);
+    if (fabs(r.pitch) > p->pitch) p->pitch = fabs(r.pitch);
+}
+
+double vehicle_motion_limit(const vehicle_peaks *p)
+{
+    /* each stroke within half of what the drawing gives it: nothing meets
+     * what is above or below it, and the body stays over the deck */
+    double limit = INFINITY;
+    if (p->tyre > 0) limit = fmin(limit, 0.5 * TYRE_LEN / p->tyre);
+    if (p->suspension > 0) limit = fmin(limit, 0.5 * SUSP_LEN / p->suspension);
+    if (p->bounce > 0) limit = fmin(limit, 0.5 * BODY_H / p->bounce);
+    if (p->pitch > 0) limit = fmin(limit, PITCH_LIMIT / p->pitch);
+    return limit;
+}
+
+/* ---- where the parts go ------------------------------------------------------- */
+
+
+void pose_of(const scene_view *v, const vbi_model_vehicle *veh, const vbi_frame_state *f,
+                    double e, double ev, pose *p)
+{
+    memset(p, 0, sizeof *p);
+    relative r;
+    relative_of(veh, f->wheels, f->coords, &r);
+    const vbi_frame_wheel *W = &f->wheels[veh->first_wheel];
+    double dir = veh->direction;
+    double h0 = TYRE_LEN + 2 * WHEEL_R + SUSP_LEN; /* body underside above the road */
+    p->n = r.n;
+    p->first = veh->first_wheel;
+    for (int i = 0; i < r.n; i++) {
+        p->x[i] = scene_px(v, W[i].x);
+        p->contact[i] = scene_py(v, e * W[i].road, 0);
+        p->axle[i] = scene_py(v, e * W[i].road + ev * r.tyre[i], TYRE_LEN + WHEEL_R);
+    }
+    switch (veh->kind) {
+    case VBI_VEHICLE_HALF_CAR: {
+        double dr = veh->cg_to_rear, df = veh->cg_to_front;
+        /* the chord as drawn (at e), then the body's own pitch against it (at ev) */
+        double phi = atan(e * r.chord) + ev * r.pitch;
+        p->has_body = true;
+        p->b = body_at(v, dir, W[0].x + dir * dr, e * r.road + ev * r.bounce, h0, phi);
+        p->l0 = -dr - OVERHANG_REAR;
+        p->l1 = df + OVERHANG_FRONT;
+        p->h = BODY_H;
+        p->attach[0] = -dr;
+        p->attach[1] = df;
+        break;
+    }
+    case VBI_VEHICLE_QUARTER_CAR:
+        p->has_body = true;
+        p->b = body_at(v, dir, W[0].x, e * r.road + ev * r.bounce, h0, 0.0);
+        p->l0 = -QUARTER_HALF_LEN;
+        p->l1 = QUARTER_HALF_LEN;
+        p->h = BODY_H;
+        break;
+    case VBI_VEHICLE_SPRUNG_MASS:
+        p->has_body = true;
+        p->b = body_at(v, dir, W[0].x, e * r.road + ev * r.susp[0], PAD_H + SPRUNG_LEN, 0.0);
+        p->l0 = -SPRUNG_HALF_LEN;
+        p->l1 = SPRUNG_HALF_LEN;
+        p->h = SPRUNG_BODY_H;
+        break;
+    case VBI_VEHICLE_MOVING_FORCE: break;
+    }
+}
+
+void pose_body_corners(const pose *p, float c[8])
+{
+    body_point(&p->b, p->l0, 0, &c[0], &c[1]);
+    body_point(&p->b, p->l1, 0, &c[2], &c[3]);
+    body_point(&p->b, p->l1, p->h, &c[4], &c[5]);
+    body_point(&p->b, p->l0, p->h, &c[6], &c[7]);
+}
+
+float pose_force_arrow_len(const scene_view *v)
+{
+    return fmaxf((float)FORCE_LEN * v->s, 24.0f);
+}
+
+/* ---- lanes and outlines ------------------------------------------------------ */
+
+double vehicle_centre_x(const vbi_model *m, int i, const vbi_frame_state *f)
+{
+    const vbi_model_vehicle *veh = &m->vehicle[i];
+    double x = f->wheels[veh->first_wheel].x;
+    return veh->kind == VBI_VEHICLE_HALF_CAR ? x + veh->direction * veh->cg_to_rear : x;
+}
+
+bool vehicle_far_lane(const vbi_model *m, int i)
+{
+    if (m->vehicle[i].direction > 0) return false;
+    for (int j = 0; j < m->n_vehicles; j++)
+        if (m->vehicle[j].direction > 0) return true;
+    return false;
+}
+
+scene_view vehicle_view(const scene_view *v, const vbi_model *m, int i)
+{
+    scene_view lane = *v;
+    if (vehicle_far_lane(m, i)) lane.top -= v->lane;
+    return lane;
+}
+
+void vehicle_outline_of(const scene_view *v, const vbi_model *m, int i, const vbi_frame_state *f,
+                        double e, double ev, vehicle_outline *out)
+{
+    memset(out, 0, sizeof *out);
+    scene_view lane = vehicle_view(v, m, i);
+    pose p;
+    pose_of(&lane, &m->vehicle[i], f, e, ev, &p);
+    out->has_body = p.has_body;
+    out->n_wheels = p.n;
+    out->top = INFINITY;
+    bool wheels = m->vehicle[i].kind == VBI_VEHICLE_HALF_CAR || m->vehicle[i].kind == VBI_VEHICLE_QUARTER_CAR;
+    out->wheel_r = wheels ? (float)(WHEEL_R * lane.s) : 0.0f;
+    for (int k = 0; k < p.n; k++) {
+        out->contact[k][0] = p.x[k];
+        out->contact[k][1] = p.contact[k];
+        out->axle[k][0] = p.x[k];
+        out->axle[k][1] = p.axle[k];
+        out->top = fminf(out->top, p.contact[k]);
+    }
+    if (p.has_body) {
+        pose_body_corners(&p, out->body);
+        for (int k = 0; k < 4; k++) out->top = fminf(out->top, out->body[2 * k + 1]);
+    } else {
+        out->top = fminf(out->top, p.contact[0] - pose_force_arrow_len(&lane));
+    }
+}
+
