@@ -27,20 +27,36 @@
 #define VBI_STUDY_ID_SIZE 64
 
 /* One crossing of a study: its case, its result and its samples at
- * output.step (the figure's curve and the data CSV). */
+ * output.step (the figure's curve and the data CSV), and what the report
+ * reads of its model. The model is built once, by vbi_study_load, and
+ * simulated by vbi_study_run_all, which keeps here what the report needs
+ * and frees it (the animated run's stays, with its frames, for the
+ * renderer): nothing later builds a model again. */
 typedef struct vbi_study_run {
     char value[128];       /* the study value as written, "" for a case without [study] */
     vbi_case c;            /* the base case with the value applied, validated */
     vbi_run_result result;
-    double omega1;         /* fundamental circular frequency, rad/s */
+    int modes;             /* the bridge's natural circular frequencies, rad/s */
+    double omega[VBI_MAX_MODES];
+    double x_front_at_max; /* the lead vehicle's front wheel at result.t_at_max, m */
     long n;                /* samples */
-    double *t, *x_front, *v, *w_mid, *p_rear, *p_front; /* s, m, m/s, m, N, N */
-    /* Every wheel's samples, kept for a run of anything but one unnamed half
-     * car (vbi_study_run_per_wheel); n_wheels is 0 otherwise. Sample k of
-     * wheel j is at [k * n_wheels + j]. */
+    double *t, *x_front, *v, *w_mid; /* s, m, m/s, m */
+    /* Every wheel's samples, in the model's order: sample k of wheel j is
+     * at [k * n_wheels + j]. lead_wheel names the lead vehicle's rear and
+     * front wheel (the data CSV's P_rear, P_front); per_wheel says whether
+     * the run is drawn wheel by wheel (vbi_study_run_per_wheel). */
     int n_wheels;
+    int lead_wheel[VBI_AXLES];
+    bool per_wheel;
     char wheel_name[VBI_MAX_WHEELS][VBI_WHEEL_NAME_SIZE];
     double *wheel_x, *wheel_p; /* m, N */
+    /* The road figure's curve of this run's road over the stretch every
+     * run's wheels travel: kept by the study's first run on each distinct
+     * road that is not smooth, road_points 0 otherwise. */
+    int road_points;
+    double *road_x, *road_z; /* m, mm (downward positive) */
+    vbi_model *model;      /* until the run is simulated; then only the animated run's */
+    struct vbi_render_track *track; /* the animated run's frames (report.animate, a study's first run) */
 } vbi_study_run;
 
 /* A report.reference file as read (src/report/reference.c). */
@@ -55,11 +71,13 @@ typedef struct vbi_study {
     int n_runs;
     vbi_study_run runs[VBI_STUDY_MAX_VALUES];
     vbi_reference *reference;    /* base.report.reference read, or NULL */
+    double *reference_x;         /* the first run's front wheel at each reference time, m, for a
+                                    figure against position; else NULL */
 } vbi_study;
 
 /* Reads the case file at path into s: defaults, the file, then each study
- * value applied with vbi_case_set("vary=value") and validated, and the model
- * of each checked, and its report.reference file read. Fails (VBI_ERR_INPUT)
+ * value applied with vbi_case_set("vary=value") and validated, the model of
+ * each built (kept for its run), and its report.reference file read. Fails (VBI_ERR_INPUT)
  * on a bad file, an unknown vary key, an empty value list or a bad value,
  * naming the file, key and value, and on a bad reference file with
  * "FILE:LINE: what is wrong". */
@@ -72,10 +90,12 @@ vbi_status vbi_study_load(vbi_study *s, const char *path, const char *const *set
 bool vbi_study_run_per_wheel(const vbi_case *c);
 
 /* Simulates every run of n studies, in parallel on `threads` threads (0: one
- * per CPU), each with its own solver. */
+ * per CPU), each with its own solver and the model vbi_study_load built. A
+ * study with report.animate records its first run's frames in the same
+ * simulation. */
 vbi_status vbi_study_run_all(vbi_study *studies, int n, int threads, char *err, size_t errsz);
 
-/* Frees the samples, description and reference of s (not s itself). */
+/* Frees the samples, models, frames, description and reference of s (not s itself). */
 void vbi_study_free(vbi_study *s);
 
 /* ---- the paper's claims (MODEL.md C1-C4) --------------------------------- */

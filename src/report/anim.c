@@ -1,5 +1,6 @@
-/* The report's animation: a crossing drawn by the frame renderer, each frame
- * encoded to WebP in memory on the renderer's worker threads. */
+/* The report's animation: the frames a study's first run recorded while it
+ * was simulated, drawn by the frame renderer with that run's model, each
+ * frame encoded to WebP in memory on the renderer's worker threads. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,47 +52,48 @@ static vbi_status encode_frame(void *user, long frame, const unsigned char *rgba
     return VBI_OK;
 }
 
-static vbi_status simulate(const vbi_case *c, const vbi_model *m, vbi_render_track **tr, char *err,
-                           size_t errsz)
+/* Where the plot's cursor stands at each frame: the frame's time, or the
+ * front wheel's position when the figure is drawn against it. */
+static vbi_status cursor(const vbi_study *s, report_animation *a, char *err, size_t errsz)
 {
-    vbi_status st = vbi_render_track_create(m, &c->render, tr, err, errsz);
-    if (st) return st;
-    vbi_sampler s[2];
-    vbi_render_track_samplers(*tr, s);
-    vbi_run_result result;
-    st = vbi_simulate_case(c, m, s, 2, &result, err, errsz);
-    if (!st) st = vbi_render_track_finish(*tr, err, errsz);
-    return st;
+    a->cursor_x = malloc((size_t)(a->n_frames > 0 ? a->n_frames : 1) * sizeof *a->cursor_x);
+    if (!a->cursor_x) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld frames", a->n_frames);
+    bool by_position = !report_time_axis(s);
+    for (long k = 0; k < a->n_frames; k++) {
+        double t = (double)k * a->frame_step;
+        a->cursor_x[k] = by_position ? vbi_model_kinematics(s->runs[0].model, t).x[VBI_FRONT] : t;
+    }
+    return VBI_OK;
 }
 
-vbi_status report_animation_make(const vbi_case *c, int threads, report_animation *a, char *err,
+vbi_status report_animation_make(const vbi_study *s, int threads, report_animation *a, char *err,
                                  size_t errsz)
 {
     memset(a, 0, sizeof *a);
-    vbi_model m = {0};
-    vbi_render_track *tr = NULL;
+    const vbi_study_run *run = &s->runs[0];
+    const vbi_case *c = &run->c;
+    if (!run->model || !run->track)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "the run recorded no frames (report.animate was not set)");
     vbi_renderer *r = NULL;
-    vbi_status st = vbi_model_init(&m, c, err, errsz);
-    if (!st) st = simulate(c, &m, &tr, err, errsz);
-    if (!st) {
-        a->n_frames = vbi_render_track_frames(tr);
-        a->frames = calloc((size_t)(a->n_frames > 0 ? a->n_frames : 1), sizeof *a->frames);
-        if (!a->frames) st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld frames", a->n_frames);
-    }
-    if (!st) st = vbi_renderer_create(&c->render, &m, c->title, &r, err, errsz);
+    a->n_frames = vbi_render_track_frames(run->track);
+    a->frames = calloc((size_t)(a->n_frames > 0 ? a->n_frames : 1), sizeof *a->frames);
+    vbi_status st = a->frames ? VBI_OK
+                              : vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld frames", a->n_frames);
+    if (!st) st = vbi_renderer_create(&c->render, run->model, c->title, &r, err, errsz);
     if (!st) {
         snprintf(a->backend, sizeof a->backend, "%s", vbi_renderer_backend(r));
         a->width = c->render.width;
         a->height = c->render.height;
         a->frame_step = c->render.time_scale / c->render.fps;
         a->fps = c->render.fps;
-        a->t_end = m.t_end;
+        a->t_end = run->model->t_end;
+        st = cursor(s, a, err, errsz);
+    }
+    if (!st) {
         vbi_render_output out = {.threads = threads, .sink = encode_frame, .sink_user = a};
-        st = vbi_render_frames(r, tr, &out, NULL, err, errsz);
+        st = vbi_render_frames(r, run->track, &out, NULL, err, errsz);
     }
     vbi_renderer_free(r);
-    vbi_render_track_free(tr);
-    vbi_model_free(&m);
     if (st) report_animation_free(a);
     return st;
 }
@@ -100,5 +102,6 @@ void report_animation_free(report_animation *a)
 {
     for (long i = 0; a->frames && i < a->n_frames; i++) WebPFree(a->frames[i].bytes);
     free(a->frames);
+    free(a->cursor_x);
     memset(a, 0, sizeof *a);
 }

@@ -217,20 +217,57 @@ static vbi_status road_positions(const vbi_road *road, double lo, double hi, dou
     return VBI_OK;
 }
 
+static const char *profile_name(vbi_road_profile p)
+{
+    static const char *const names[] = {"smooth", "iso8608", "file", "step", "ramp", "sine"};
+    return (unsigned)p < sizeof names / sizeof names[0] ? names[p] : "road";
+}
+
+/* The stretch every run's wheels cover (the span and the approach roads), a
+ * little wider so that the supports stand clear of the frame, sampled on
+ * the first run on each distinct road. */
+vbi_status report_road_sample(vbi_study *s, char *err, size_t errsz)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    int first[VBI_STUDY_MAX_VALUES], n = 0;
+    for (int i = 0; i < s->n_runs; i++) {
+        const vbi_study_run *r = &s->runs[i];
+        if (r->c.road.profile == VBI_ROAD_SMOOTH) continue;
+        bool seen = false;
+        for (int j = 0; j < n; j++) seen |= same_road(&s->runs[first[j]].c, &r->c);
+        if (!seen) first[n++] = i;
+        wheel_stretch(r->model, &lo, &hi);
+        lo = fmin(lo, 0.0);
+        hi = fmax(hi, r->model->span);
+    }
+    double pad = 0.02 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    vbi_status st = VBI_OK;
+    for (int j = 0; j < n && !st; j++) {
+        vbi_study_run *r = &s->runs[first[j]];
+        const vbi_road *road = &r->model->road;
+        st = road_positions(road, lo, hi, &r->road_x, &r->road_points, err, errsz);
+        if (!st && !(r->road_z = malloc((size_t)r->road_points * sizeof(double))))
+            st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+        for (int k = 0; !st && k < r->road_points; k++) {
+            double z, slope;
+            vbi_road_eval(road, r->road_x[k], &z, &slope);
+            r->road_z[k] = 1e3 * z;
+        }
+    }
+    return st;
+}
+
+/* The road figure's curves: those report_road_sample kept, and the supports
+ * of every run on a road that is not smooth. */
 typedef struct road_curves {
     int n;
     int run[VBI_STUDY_MAX_VALUES];        /* the first run on each road */
     char label[VBI_STUDY_MAX_VALUES][160];
-    double *x[VBI_STUDY_MAX_VALUES], *z[VBI_STUDY_MAX_VALUES]; /* m, mm */
-    int points[VBI_STUDY_MAX_VALUES];
     double marks[2 * VBI_STUDY_MAX_VALUES]; /* x = 0 and every span */
     int n_marks;
 } road_curves;
-
-static void road_curves_free(road_curves *rc)
-{
-    for (int i = 0; i < rc->n; i++) { free(rc->x[i]); free(rc->z[i]); }
-}
 
 static void add_mark(road_curves *rc, double x)
 {
@@ -239,69 +276,35 @@ static void add_mark(road_curves *rc, double x)
     rc->marks[rc->n_marks++] = x;
 }
 
-static const char *profile_name(vbi_road_profile p)
+static void road_curves_of(const vbi_study *s, road_curves *rc)
 {
-    static const char *const names[] = {"smooth", "iso8608", "file", "step", "ramp", "sine"};
-    return (unsigned)p < sizeof names / sizeof names[0] ? names[p] : "road";
-}
-
-/* One curve per distinct road of the study's runs, over the stretch every
- * run's wheels cover (the span and the approach roads), a little wider so
- * that the supports stand clear of the frame. */
-static vbi_status road_sample(const vbi_study *s, road_curves *rc, char *err, size_t errsz)
-{
-    double lo = INFINITY, hi = -INFINITY;
-    vbi_status st = VBI_OK;
-    for (int i = 0; i < s->n_runs && !st; i++) {
-        const vbi_case *c = &s->runs[i].c;
-        if (c->road.profile == VBI_ROAD_SMOOTH) continue;
-        bool seen = false;
-        for (int j = 0; j < rc->n; j++) seen |= same_road(&s->runs[rc->run[j]].c, c);
-        if (!seen) rc->run[rc->n++] = i;
-        vbi_model m;
-        st = vbi_model_init(&m, c, err, errsz);
-        if (!st) {
-            wheel_stretch(&m, &lo, &hi);
-            lo = fmin(lo, 0.0);
-            hi = fmax(hi, m.span);
-            add_mark(rc, 0.0);
-            add_mark(rc, m.span);
-        }
-        vbi_model_free(&m);
+    for (int i = 0; i < s->n_runs; i++) {
+        const vbi_study_run *r = &s->runs[i];
+        if (r->c.road.profile == VBI_ROAD_SMOOTH) continue;
+        if (r->road_points > 0) rc->run[rc->n++] = i;
+        add_mark(rc, 0.0);
+        add_mark(rc, r->c.bridge.span);
     }
-    double pad = 0.02 * (hi - lo);
-    lo -= pad;
-    hi += pad;
-    for (int j = 0; j < rc->n && !st; j++) {
+    for (int j = 0; j < rc->n; j++) {
         const vbi_study_run *r = &s->runs[rc->run[j]];
         if (rc->n > 1) report_run_label(s, r, rc->label[j], sizeof rc->label[j]);
         else snprintf(rc->label[j], sizeof rc->label[j], "z_road (%s)", profile_name(r->c.road.profile));
-        vbi_model m;
-        st = vbi_model_init(&m, &r->c, err, errsz);
-        if (!st) st = road_positions(&m.road, lo, hi, &rc->x[j], &rc->points[j], err, errsz);
-        if (!st && !(rc->z[j] = malloc((size_t)rc->points[j] * sizeof(double))))
-            st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-        for (int k = 0; !st && k < rc->points[j]; k++) {
-            double z, slope;
-            vbi_road_eval(&m.road, rc->x[j][k], &z, &slope);
-            rc->z[j][k] = 1e3 * z;
-        }
-        vbi_model_free(&m);
     }
-    return st;
 }
 
-static vbi_status road_csv(const road_curves *rc, const char *path, char *err, size_t errsz)
+static vbi_status road_csv(const vbi_study *s, const road_curves *rc, const char *path, char *err, size_t errsz)
 {
     vbi_atomic_file af;
     vbi_status st = vbi_atomic_open(&af, path, err, errsz);
     if (st) return st;
     fputs("road,x_m,z_road_mm\n", af.f);
-    for (int j = 0; j < rc->n; j++)
-        for (int k = 0; k < rc->points[j]; k++) {
+    for (int j = 0; j < rc->n; j++) {
+        const vbi_study_run *r = &s->runs[rc->run[j]];
+        for (int k = 0; k < r->road_points; k++) {
             report_csv_field(af.f, rc->label[j]);
-            fprintf(af.f, ",%.6f,%.9g\n", rc->x[j][k], rc->z[j][k]);
+            fprintf(af.f, ",%.6f,%.9g\n", r->road_x[k], r->road_z[k]);
         }
+    }
     if (ferror(af.f)) { vbi_atomic_abandon(&af); return vbi_fail(err, errsz, VBI_ERR_IO, "%s: write failed", path); }
     return vbi_atomic_commit(&af, err, errsz);
 }
@@ -313,9 +316,9 @@ static vbi_status draw_road(vbi_figure_renderer *fr, const vbi_study *s, const c
     for (int i = 0; i < s->n_runs; i++) any |= s->runs[i].c.road.profile != VBI_ROAD_SMOOTH;
     if (!any) return VBI_OK;
     road_curves rc = {0};
+    road_curves_of(s, &rc);
     report_extra *x = NULL;
-    vbi_status st = road_sample(s, &rc, err, errsz);
-    if (!st) st = add_extra(out, &x, err, errsz);
+    vbi_status st = add_extra(out, &x, err, errsz);
     if (!st) {
         x->kind = REPORT_EXTRA_ROAD;
         x->run = rc.run[0];
@@ -323,7 +326,10 @@ static vbi_status draw_road(vbi_figure_renderer *fr, const vbi_study *s, const c
         snprintf(x->file, sizeof x->file, "figures/%s.png", x->id);
         snprintf(x->data_file, sizeof x->data_file, "data/%s.csv", x->id);
         vbi_figure_curve curves[VBI_STUDY_MAX_VALUES];
-        for (int j = 0; j < rc.n; j++) curves[j] = (vbi_figure_curve){rc.label[j], rc.x[j], rc.z[j], rc.points[j], false};
+        for (int j = 0; j < rc.n; j++) {
+            const vbi_study_run *r = &s->runs[rc.run[j]];
+            curves[j] = (vbi_figure_curve){rc.label[j], r->road_x, r->road_z, r->road_points, false};
+        }
         vbi_figure f = {.title = "Road profile under the wheels", .x_label = "position x (m); dashed: the supports x = 0 and x = L",
                         .y_label = "z_road, mm (down +)", .x_lo = NAN, .x_hi = NAN, .y_from_zero = true,
                         .width = s->base.figure.width, .height = s->base.figure.height,
@@ -333,8 +339,7 @@ static vbi_status draw_road(vbi_figure_renderer *fr, const vbi_study *s, const c
     }
     char path[VBI_PATH_SIZE * 2];
     if (!st) st = vbi_join_path(path, sizeof path, build, x->data_file, err, errsz);
-    if (!st) st = road_csv(&rc, path, err, errsz);
-    road_curves_free(&rc);
+    if (!st) st = road_csv(s, &rc, path, err, errsz);
     return st;
 }
 
@@ -348,7 +353,7 @@ static vbi_status wheels_csv(const vbi_study *s, const char *path, char *err, si
     FILE *f = af.f;
     for (int i = 0; i < s->n_runs; i++) {
         const vbi_study_run *r = &s->runs[i];
-        for (int j = 0; j < r->n_wheels; j++)
+        for (int j = 0; r->per_wheel && j < r->n_wheels; j++)
             for (long k = 0; k < r->n; k++) {
                 report_csv_field(f, s->varies ? r->value : s->id);
                 fputc(',', f);
@@ -403,11 +408,11 @@ static vbi_status draw_wheels(vbi_figure_renderer *fr, const vbi_study *s, const
                               char *err, size_t errsz)
 {
     int n_runs = 0;
-    for (int i = 0; i < s->n_runs; i++) n_runs += s->runs[i].n_wheels > 0;
+    for (int i = 0; i < s->n_runs; i++) n_runs += s->runs[i].per_wheel;
     if (n_runs == 0) return VBI_OK;
     vbi_status st = VBI_OK;
     for (int i = 0; i < s->n_runs && !st; i++)
-        for (int first = 0; first < s->runs[i].n_wheels && !st; first += VBI_FIGURE_MAX_CURVES)
+        for (int first = 0; s->runs[i].per_wheel && first < s->runs[i].n_wheels && !st; first += VBI_FIGURE_MAX_CURVES)
             st = draw_wheel_group(fr, s, i, first, n_runs, build, out, err, errsz);
     char path[VBI_PATH_SIZE * 2], name[VBI_STUDY_ID_SIZE + 32];
     snprintf(name, sizeof name, "data/%s.wheels.csv", s->id);

@@ -74,6 +74,16 @@ static void png_img(FILE *f, const report_png *png, const vbi_figure_layout *l, 
     fputs("\">", f);
 }
 
+/* A link to one of the report's data files, named by its path. */
+static void data_link(FILE *f, const char *file)
+{
+    fputs("<a href=\"", f);
+    esc(f, file);
+    fputs("\">", f);
+    esc(f, file);
+    fputs("</a>", f);
+}
+
 /* A number with a true minus sign, as the figures print them. */
 static void num(FILE *f, const char *fmt, double v)
 {
@@ -187,28 +197,21 @@ static void parameters(FILE *f, const report_doc *d)
 static void frequencies(FILE *f, const report_doc *d)
 {
     fputs("<h2 id=\"frequencies\">Natural frequencies</h2>\n", f);
-    vbi_model m = {0};
-    char err[VBI_ERRMSG_SIZE];
-    if (vbi_model_init(&m, &d->studies[0].runs[0].c, err, sizeof err)) {
-        vbi_model_free(&m);
-        fputs("<p>(no model)</p>\n", f);
-        return;
-    }
-    vbi_model_free(&m); /* only its frequencies are needed below */
+    const vbi_study_run *first = &d->studies[0].runs[0];
     fputs("<p>Of the simply supported beam, &omega;<sub>n</sub> = (n&pi;/L)&sup2;&radic;(EI/m), for the bridge of ", f);
     esc(f, d->studies[0].path);
     fputs(":</p>\n<table><tr><th>mode n</th><th>&omega;<sub>n</sub> (rad/s)</th><th>f<sub>n</sub> (Hz)</th>"
           "<th>period T<sub>n</sub> (s)</th></tr>\n", f);
-    for (int n = 0; n < m.modes && n < 20; n++) {
+    for (int n = 0; n < first->modes && n < 20; n++) {
         fprintf(f, "<tr><td class=\"n\">%d</td><td class=\"n\">%.4f</td><td class=\"n\">%.4f</td><td class=\"n\">%.4f</td></tr>\n",
-                n + 1, m.omega[n], m.omega[n] / (2 * M_PI), 2 * M_PI / m.omega[n]);
+                n + 1, first->omega[n], first->omega[n] / (2 * M_PI), 2 * M_PI / first->omega[n]);
     }
     fputs("</table>\n", f);
-    if (m.modes > 20) fprintf(f, "<p class=\"muted\">(%d modes; the first 20 shown.)</p>\n", m.modes);
+    if (first->modes > 20) fprintf(f, "<p class=\"muted\">(%d modes; the first 20 shown.)</p>\n", first->modes);
     bool differ = false;
     for (int s = 0; s < d->n_studies; s++)
         for (int r = 0; r < d->studies[s].n_runs; r++)
-            differ |= fabs(d->studies[s].runs[r].omega1 - m.omega[0]) > 1e-12 * m.omega[0];
+            differ |= fabs(d->studies[s].runs[r].omega[0] - first->omega[0]) > 1e-12 * first->omega[0];
     if (!differ) { fputs("<p>Every run of this report has this bridge.</p>\n", f); return; }
     fputs("<p>Runs differ in their bridge; the fundamental frequency of each:</p><ul>\n", f);
     for (int s = 0; s < d->n_studies; s++)
@@ -219,7 +222,7 @@ static void frequencies(FILE *f, const report_doc *d)
             esc(f, d->studies[s].id);
             fputs(", ", f);
             esc(f, label);
-            fprintf(f, ": f<sub>1</sub> = %.4f Hz</li>\n", d->studies[s].runs[r].omega1 / (2 * M_PI));
+            fprintf(f, ": f<sub>1</sub> = %.4f Hz</li>\n", d->studies[s].runs[r].omega[0] / (2 * M_PI));
         }
     fputs("</ul>\n", f);
 }
@@ -228,7 +231,7 @@ static void summary_table(FILE *f, const vbi_study *s)
 {
     /* the lead half car's two axles, unless every run is drawn wheel by wheel */
     bool axles = false;
-    for (int i = 0; i < s->n_runs; i++) axles |= s->runs[i].n_wheels == 0;
+    for (int i = 0; i < s->n_runs; i++) axles |= !s->runs[i].per_wheel;
     fputs("<table><tr><th>run</th><th>peak w (mm)</th><th>t of peak (s)</th><th>x<sub>f</sub> at peak (m)</th>"
           "<th>static w (mm)</th><th>DAF</th>", f);
     if (axles) fputs("<th>min P<sub>rear</sub> (kN)</th><th>min P<sub>front</sub> (kN)</th>", f);
@@ -236,12 +239,8 @@ static void summary_table(FILE *f, const vbi_study *s)
     for (int i = 0; i < s->n_runs; i++) {
         const vbi_study_run *r = &s->runs[i];
         const vbi_run_result *x = &r->result;
-        char label[160], err[VBI_ERRMSG_SIZE];
+        char label[160];
         report_run_label(s, r, label, sizeof label);
-        vbi_model m;
-        double xf = NAN;
-        if (!vbi_model_init(&m, &r->c, err, sizeof err)) xf = vbi_model_kinematics(&m, x->t_at_max).x[VBI_FRONT];
-        vbi_model_free(&m);
         fputs("<tr><td class=\"run\">", f);
         esc(f, label);
         fputs("</td><td class=\"n\">", f);
@@ -249,13 +248,13 @@ static void summary_table(FILE *f, const vbi_study *s)
         fputs("</td><td class=\"n\">", f);
         num(f, "%.3f", x->t_at_max);
         fputs("</td><td class=\"n\">", f);
-        num(f, "%.2f", xf);
+        num(f, "%.2f", r->x_front_at_max);
         fputs("</td><td class=\"n\">", f);
         num(f, "%.3f", 1e3 * x->w_static_max);
         fputs("</td><td class=\"n\">", f);
         num(f, "%.4f", x->daf);
         fputs("</td><td class=\"n\">", f);
-        if (axles && r->n_wheels > 0) fputs("&mdash;</td><td class=\"n\">&mdash;</td><td class=\"n\">", f);
+        if (axles && r->per_wheel) fputs("&mdash;</td><td class=\"n\">&mdash;</td><td class=\"n\">", f);
         else if (axles) {
             num(f, "%.2f", 1e-3 * x->contact_force_min[VBI_REAR]);
             fputs("</td><td class=\"n\">", f);
@@ -278,6 +277,7 @@ static void wheel_table(FILE *f, const vbi_study *s)
           "<th>lift-off</th></tr>\n", f);
     for (int i = 0; i < s->n_runs; i++) {
         const vbi_study_run *r = &s->runs[i];
+        if (!r->per_wheel) continue;
         char label[160];
         report_run_label(s, r, label, sizeof label);
         for (int j = 0; j < r->n_wheels && j < r->result.n_wheels; j++) {
@@ -396,11 +396,9 @@ static void extra_figures(FILE *f, const report_doc *d, int i, report_extra_kind
                         s->runs[x->run].n_wheels);
             fputs("; P = W + tyre force &minus; traction &middot; deck slope, negative P is lift-off", f);
         }
-        fputs(". Samples in <a href=\"", f);
-        esc(f, x->data_file);
-        fputs("\">", f);
-        esc(f, x->data_file);
-        fputs("</a>.</figcaption></figure>\n", f);
+        fputs(". Samples in ", f);
+        data_link(f, x->data_file);
+        fputs(".</figcaption></figure>\n", f);
     }
     if (wheels) wheel_table(f, s);
 }
@@ -440,11 +438,9 @@ static void study_caption(FILE *f, const report_doc *d, int i)
     }
     fputs(". Source <code>", f);
     esc(f, s->path);
-    fputs("</code>; samples in <a href=\"", f);
-    esc(f, d->figures[i].data_file);
-    fputs("\">", f);
-    esc(f, d->figures[i].data_file);
-    fputs("</a>.</figcaption>", f);
+    fputs("</code>; samples in ", f);
+    data_link(f, d->figures[i].data_file);
+    fputs(".</figcaption>", f);
 }
 
 static void studies(FILE *f, const report_doc *d)
@@ -545,11 +541,9 @@ static void sweeps(FILE *f, const report_doc *d)
         esc(f, s->title);
         fputs("</h3>\n<p class=\"muted\">Source <code>", f);
         esc(f, s->source);
-        fputs("</code>; every run in <a href=\"", f);
-        esc(f, s->data_file);
-        fputs("\">", f);
-        esc(f, s->data_file);
-        fputs("</a>.</p>\n", f);
+        fputs("</code>; every run in ", f);
+        data_link(f, s->data_file);
+        fputs(".</p>\n", f);
         sweep_definition(f, s);
         if (s->grid.ny > 1) {
             sweep_figure(f, s, &s->map_png, &s->map_layout, "daf-map", "DAF map");
@@ -620,17 +614,9 @@ static long frame_stride(const report_doc *d, size_t fixed)
 static void cursor_positions(FILE *f, const report_doc *d, int i, long stride)
 {
     const report_animation *a = &d->animations[i];
-    vbi_model m = {0};
-    char err[VBI_ERRMSG_SIZE];
-    bool by_position = !d->figures[i].time_axis && !vbi_model_init(&m, &d->studies[i].runs[0].c, err, sizeof err);
     fputs("<script type=\"application/json\" class=\"cursor-x\">[", f);
-    for (long k = 0, j = 0; k < a->n_frames; k += stride, j++) {
-        double t = (double)k * a->frame_step;
-        double x = by_position ? vbi_model_kinematics(&m, t).x[VBI_FRONT] : t;
-        fprintf(f, "%s%.6g", j ? "," : "", x);
-    }
+    for (long k = 0, j = 0; k < a->n_frames; k += stride, j++) fprintf(f, "%s%.6g", j ? "," : "", a->cursor_x[k]);
     fputs("]</script>\n", f);
-    vbi_model_free(&m);
 }
 
 static void player(FILE *f, const report_doc *d, int i, long stride, long *embedded)

@@ -203,8 +203,9 @@ vbi_status report_csv_write(const vbi_study *s, const char *path, char *err, siz
         const vbi_study_run *r = &s->runs[i];
         for (long k = 0; k < r->n; k++) {
             report_csv_field(f, s->varies ? r->value : s->id);
+            const double *p = r->wheel_p + k * r->n_wheels; /* the lead's two wheels, as history.csv */
             fprintf(f, ",%.6f,%.6f,%.6f,%.9g,%.6f,%.6f\n", r->t[k], r->x_front[k], r->v[k], 1e3 * r->w_mid[k],
-                    1e-3 * r->p_rear[k], 1e-3 * r->p_front[k]);
+                    1e-3 * p[r->lead_wheel[VBI_REAR]], 1e-3 * p[r->lead_wheel[VBI_FRONT]]);
         }
     }
     if (ferror(f)) { vbi_atomic_abandon(&af); return vbi_fail(err, errsz, VBI_ERR_IO, "%s: write failed", path); }
@@ -215,35 +216,27 @@ vbi_status report_csv_write(const vbi_study *s, const char *path, char *err, siz
 
 /* The reference's columns as curves after the runs' (so each has a colour
  * and dash of its own), in mm; against the front axle's position they are
- * placed by the first run's motion. */
+ * placed by the first run's motion (the study's reference_x). */
 static vbi_status reference_curves(const vbi_study *s, bool time_axis, vbi_figure_curve *curves, double **wmm,
-                                   double **xs, char *err, size_t errsz)
+                                   char *err, size_t errsz)
 {
     const vbi_reference *ref = s->reference;
-    vbi_model m;
-    vbi_status st = time_axis ? VBI_OK : vbi_model_init(&m, &s->runs[0].c, err, errsz);
-    for (int j = 0; j < ref->n_columns && !st; j++) {
+    for (int j = 0; j < ref->n_columns; j++) {
         size_t n = (size_t)ref->n_rows;
-        wmm[j] = malloc(n * sizeof(double));
-        if (!time_axis) xs[j] = malloc(n * sizeof(double));
-        if (!wmm[j] || (!time_axis && !xs[j])) { st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); break; }
-        for (size_t k = 0; k < n; k++) {
-            wmm[j][k] = 1e3 * ref->w[j][k];
-            if (!time_axis) xs[j][k] = vbi_model_kinematics(&m, ref->t[k]).x[VBI_FRONT];
-        }
-        curves[j] = (vbi_figure_curve){ref->label[j], time_axis ? ref->t : xs[j], wmm[j], (int)n, false};
+        if (!(wmm[j] = malloc(n * sizeof(double)))) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+        for (size_t k = 0; k < n; k++) wmm[j][k] = 1e3 * ref->w[j][k];
+        curves[j] = (vbi_figure_curve){ref->label[j], time_axis ? ref->t : s->reference_x, wmm[j], (int)n, false};
     }
-    if (!time_axis) vbi_model_free(&m);
-    return st;
+    return VBI_OK;
 }
 
 static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const char *build,
                               report_figure *out, char *err, size_t errsz)
 {
-    bool time_axis = !s->varies || s->base.study.x_axis == VBI_AXIS_TIME;
+    bool time_axis = report_time_axis(s);
     vbi_figure_curve curves[VBI_FIGURE_MAX_CURVES];
     char labels[VBI_STUDY_MAX_VALUES][160];
-    double *wmm[VBI_FIGURE_MAX_CURVES] = {0}, *xs[VBI_FIGURE_MAX_CURVES] = {0};
+    double *wmm[VBI_FIGURE_MAX_CURVES] = {0};
     vbi_status st = VBI_OK;
     for (int i = 0; i < s->n_runs && !st; i++) {
         const vbi_study_run *r = &s->runs[i];
@@ -255,7 +248,7 @@ static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const
     }
     int n_curves = s->n_runs;
     if (!st && s->reference) {
-        st = reference_curves(s, time_axis, curves + n_curves, wmm + n_curves, xs + n_curves, err, errsz);
+        st = reference_curves(s, time_axis, curves + n_curves, wmm + n_curves, err, errsz);
         n_curves += s->reference->n_columns;
     }
     vbi_figure f = {
@@ -274,7 +267,7 @@ static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const
         snprintf(why, sizeof why, "%s", err);
         vbi_fail(err, errsz, st, "%s: figure: %s", s->path, why);
     }
-    for (int i = 0; i < VBI_FIGURE_MAX_CURVES; i++) { free(wmm[i]); free(xs[i]); }
+    for (int i = 0; i < VBI_FIGURE_MAX_CURVES; i++) free(wmm[i]);
     return st;
 }
 
@@ -397,7 +390,7 @@ static vbi_status make_animations(report_work *w, const vbi_report_options *o, v
     for (int i = 0; i < w->n && !st; i++) {
         if (!w->studies[i].base.report.animate) continue;
         /* a study animates the crossing of its first value, a plain case itself */
-        st = report_animation_make(&w->studies[i].runs[0].c, o->threads, &w->animations[i], err, errsz);
+        st = report_animation_make(&w->studies[i], o->threads, &w->animations[i], err, errsz);
         if (st) {
             char why[VBI_ERRMSG_SIZE];
             snprintf(why, sizeof why, "%s", err);

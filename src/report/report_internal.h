@@ -22,12 +22,14 @@ typedef struct report_animation {
     double frame_step;      /* simulated seconds between frames */
     double fps;             /* frames per animation second */
     double t_end;
+    double *cursor_x;       /* per frame: where the deflection plot's cursor stands (its x axis) */
     char backend[16];
 } report_animation;
 
-/* Simulates case c again with the frame recorder, renders every frame and
- * encodes each to WebP in memory on `threads` workers (0: one per CPU). */
-vbi_status report_animation_make(const vbi_case *c, int threads, report_animation *a, char *err,
+/* Renders every frame that study s's first run recorded in its simulation
+ * (vbi_study_run_all) and encodes each to WebP in memory on `threads`
+ * workers (0: one per CPU). */
+vbi_status report_animation_make(const vbi_study *s, int threads, report_animation *a, char *err,
                                  size_t errsz);
 void report_animation_free(report_animation *a);
 
@@ -120,6 +122,11 @@ typedef struct report_extras {
     report_extra *fig;
 } report_extras;
 
+/* The road figure's curves, while the runs' models are at hand (after
+ * vbi_study_load has built them): one per distinct road of s's runs that
+ * is not smooth, kept by the first run on it (road_x, road_z). */
+vbi_status report_road_sample(vbi_study *s, char *err, size_t errsz);
+
 /* Draws study s's difference from its reference (if it has one), its road
  * profile (if any run's road is not smooth) and its per-wheel contact forces
  * (runs with n_wheels > 0) into build/figures, in that order, and writes
@@ -208,6 +215,11 @@ typedef struct report_doc {
  * animation frames it holds (fewer than rendered when the budget needs). */
 vbi_status report_html_write(const report_doc *d, const char *path, size_t *bytes,
                              long *frames_embedded, char *err, size_t errsz);
+
+/* True when study s's deflection figure is drawn against time (a case
+ * without [study], or study.x_axis = time), else against the front wheel's
+ * position. */
+bool report_time_axis(const vbi_study *s);
 
 /* Writes f's runs as one CSV in long form: one row per sample of each run. */
 vbi_status report_csv_write(const vbi_study *s, const char *path, char *err, size_t errsz);

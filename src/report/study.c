@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "report/report_internal.h"
+#include "vbi/render.h"
 
 #define MAX_THREADS 64
 
@@ -93,8 +94,15 @@ static vbi_status split_values(const vbi_study *s, char items[][128], int *n, ch
     return VBI_OK;
 }
 
+static void free_model(vbi_model **m)
+{
+    if (*m) vbi_model_free(*m);
+    free(*m);
+    *m = NULL;
+}
+
 /* One value (NULL: none, the case as it is) applied to a copy of the base case, parsed and checked as the
- * key itself would be, and its model derived. */
+ * key itself would be, and its model built: the run's one model, kept for its simulation. */
 static vbi_status apply_value(const vbi_study *s, const char *value, vbi_study_run *run, char *err,
                               size_t errsz)
 {
@@ -107,14 +115,17 @@ static vbi_status apply_value(const vbi_study *s, const char *value, vbi_study_r
         st = vbi_case_set(&run->c, assignment, why, sizeof why);
     }
     if (!st) st = vbi_case_validate(&run->c, why, sizeof why);
-    vbi_model m = {0};
-    if (!st) st = vbi_model_init(&m, &run->c, why, sizeof why);
-    vbi_model_free(&m);
+    vbi_model *m = NULL;
+    if (!st && !(m = calloc(1, sizeof *m))) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for a model");
+    if (!st) st = vbi_model_init(m, &run->c, why, sizeof why);
+    if (st) free_model(&m);
     if (st && value)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: study.values: %s = '%s' is not usable: %s", s->path,
                         s->base.study.vary, value, why);
     if (st) return vbi_fail(err, errsz, st, "%s", why);
-    run->omega1 = m.omega[0];
+    run->model = m;
+    run->modes = m->modes;
+    memcpy(run->omega, m->omega, (size_t)m->modes * sizeof m->omega[0]);
     return VBI_OK;
 }
 
@@ -151,6 +162,24 @@ static vbi_status load_reference(vbi_study *s, char *err, size_t errsz)
     return VBI_OK;
 }
 
+/* Where the first run's front wheel is at each reference time: the
+ * reference's curves are placed by it in a figure against position. */
+static vbi_status reference_positions(vbi_study *s, char *err, size_t errsz)
+{
+    const vbi_reference *ref = s->reference;
+    if (!ref || report_time_axis(s)) return VBI_OK;
+    s->reference_x = malloc((size_t)(ref->n_rows > 0 ? ref->n_rows : 1) * sizeof(double));
+    if (!s->reference_x) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    for (long k = 0; k < ref->n_rows; k++)
+        s->reference_x[k] = vbi_model_kinematics(s->runs[0].model, ref->t[k]).x[VBI_FRONT];
+    return VBI_OK;
+}
+
+bool report_time_axis(const vbi_study *s)
+{
+    return !s->varies || s->base.study.x_axis == VBI_AXIS_TIME;
+}
+
 vbi_status vbi_study_load(vbi_study *s, const char *path, const char *const *sets, int n_sets,
                           char *err, size_t errsz)
 {
@@ -179,28 +208,33 @@ vbi_status vbi_study_load(vbi_study *s, const char *path, const char *const *set
         if (!st) s->n_runs = n;
     }
     if (!st) st = load_reference(s, err, errsz);
+    if (!st) st = reference_positions(s, err, errsz);
+    if (!st) st = report_road_sample(s, err, errsz);
     return st;
 }
 
 void vbi_study_free(vbi_study *s)
 {
-    for (int i = 0; i < s->n_runs; i++) {
+    /* every slot: a load that failed half-way has models in runs it did not count */
+    for (int i = 0; i < VBI_STUDY_MAX_VALUES; i++) {
         vbi_study_run *r = &s->runs[i];
-        free(r->t);
-        free(r->x_front);
-        free(r->v);
-        free(r->w_mid);
-        free(r->p_rear);
-        free(r->p_front);
-        free(r->wheel_x);
-        free(r->wheel_p);
-        r->t = r->x_front = r->v = r->w_mid = r->p_rear = r->p_front = r->wheel_x = r->wheel_p = NULL;
+        double **arrays[] = {&r->t, &r->x_front, &r->v, &r->w_mid, &r->wheel_x, &r->wheel_p, &r->road_x, &r->road_z};
+        for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++) {
+            free(*arrays[k]);
+            *arrays[k] = NULL;
+        }
         r->n = 0;
+        r->road_points = 0;
+        free_model(&r->model);
+        vbi_render_track_free(r->track);
+        r->track = NULL;
     }
     free(s->description);
     s->description = NULL;
     report_reference_free(s->reference);
     s->reference = NULL;
+    free(s->reference_x);
+    s->reference_x = NULL;
 }
 
 bool vbi_study_run_per_wheel(const vbi_case *c)
@@ -230,8 +264,6 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
     r->x_front[i] = s->kin.x[VBI_FRONT];
     r->v[i] = s->kin.v;
     r->w_mid[i] = s->w_mid;
-    r->p_rear[i] = s->contact_force[VBI_REAR];
-    r->p_front[i] = s->contact_force[VBI_FRONT];
     for (int j = 0; j < r->n_wheels && j < s->n_wheels; j++) {
         r->wheel_x[i * r->n_wheels + j] = s->wheels[j].x;
         r->wheel_p[i * r->n_wheels + j] = s->wheels[j].contact_force;
@@ -239,41 +271,63 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
     return 0;
 }
 
-static vbi_status record_run(vbi_study_run *r, const vbi_model *m, char *err, size_t errsz);
-
-static vbi_status simulate_run(vbi_study_run *r, char *err, size_t errsz)
+/* The run's sample arrays and its wheels' names. */
+static vbi_status prepare_record(vbi_study_run *r, const vbi_model *m, recorder *rec, char *err, size_t errsz)
 {
-    vbi_model m;
-    vbi_status st = vbi_model_init(&m, &r->c, err, errsz);
-    if (!st) st = record_run(r, &m, err, errsz);
-    vbi_model_free(&m);
-    return st;
+    *rec = (recorder){r, (long)(m->t_end / r->c.output.step) + 8};
+    r->n_wheels = m->n_wheels;
+    r->per_wheel = vbi_study_run_per_wheel(&r->c);
+    for (int i = 0; i < VBI_AXLES; i++) r->lead_wheel[i] = m->lead_wheel[i];
+    double **arrays[] = {&r->t, &r->x_front, &r->v, &r->w_mid};
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
+        *arrays[i] = malloc((size_t)rec->cap * sizeof(double));
+        if (!*arrays[i]) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld samples", rec->cap);
+    }
+    size_t n = (size_t)rec->cap * (size_t)(r->n_wheels > 0 ? r->n_wheels : 1);
+    r->wheel_x = malloc(n * sizeof(double));
+    r->wheel_p = malloc(n * sizeof(double));
+    if (!r->wheel_x || !r->wheel_p)
+        return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld samples of %d wheels", rec->cap,
+                        r->n_wheels);
+    /* an unnamed one-wheel vehicle's wheel has no name of its own */
+    for (int j = 0; j < r->n_wheels; j++)
+        if (m->wheel[j].name[0]) snprintf(r->wheel_name[j], sizeof r->wheel_name[j], "%s", m->wheel[j].name);
+        else if (r->n_wheels == 1) snprintf(r->wheel_name[j], sizeof r->wheel_name[j], "wheel");
+        else snprintf(r->wheel_name[j], sizeof r->wheel_name[j], "wheel %d", j + 1);
+    return VBI_OK;
 }
 
-static vbi_status record_run(vbi_study_run *r, const vbi_model *m, char *err, size_t errsz)
+/* The animated run's frames, recorded by the same simulation as its curve. */
+static vbi_status prepare_track(vbi_study_run *r, vbi_sampler out[2], char *err, size_t errsz)
 {
-    recorder rec = {r, (long)(m->t_end / r->c.output.step) + 8};
-    double **arrays[] = {&r->t, &r->x_front, &r->v, &r->w_mid, &r->p_rear, &r->p_front};
-    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
-        *arrays[i] = malloc((size_t)rec.cap * sizeof(double));
-        if (!*arrays[i]) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld samples", rec.cap);
+    vbi_status st = vbi_render_track_create(r->model, &r->c.render, &r->track, err, errsz);
+    if (st) {
+        char why[VBI_ERRMSG_SIZE];
+        snprintf(why, sizeof why, "%s", err);
+        return vbi_fail(err, errsz, st, "animation: %s", why);
     }
-    r->n_wheels = vbi_study_run_per_wheel(&r->c) ? m->n_wheels : 0;
-    if (r->n_wheels > 0) {
-        size_t n = (size_t)rec.cap * (size_t)r->n_wheels;
-        r->wheel_x = malloc(n * sizeof(double));
-        r->wheel_p = malloc(n * sizeof(double));
-        if (!r->wheel_x || !r->wheel_p)
-            return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %ld samples of %d wheels", rec.cap,
-                            r->n_wheels);
-        /* an unnamed one-wheel vehicle's wheel has no name of its own */
-        for (int j = 0; j < r->n_wheels; j++)
-            if (m->wheel[j].name[0]) snprintf(r->wheel_name[j], sizeof r->wheel_name[j], "%s", m->wheel[j].name);
-            else if (r->n_wheels == 1) snprintf(r->wheel_name[j], sizeof r->wheel_name[j], "wheel");
-            else snprintf(r->wheel_name[j], sizeof r->wheel_name[j], "wheel %d", j + 1);
-    }
-    vbi_sampler s = {.t0 = 0.0, .step = r->c.output.step, .fn = record, .user = &rec};
-    return vbi_simulate_case(&r->c, m, &s, 1, &r->result, err, errsz);
+    vbi_render_track_samplers(r->track, out);
+    return VBI_OK;
+}
+
+/* Simulates run r of study s with the model vbi_study_load built, keeps
+ * what the report reads of the model, and frees it unless the run is
+ * animated (its renderer needs it). */
+static vbi_status simulate_run(const vbi_study *s, vbi_study_run *r, char *err, size_t errsz)
+{
+    const vbi_model *m = r->model;
+    if (!m) return vbi_fail(err, errsz, VBI_ERR_INPUT, "the run has no model (simulated already, or not loaded)");
+    bool animate = s->base.report.animate && r == &s->runs[0];
+    recorder rec;
+    vbi_sampler samplers[3];
+    vbi_status st = prepare_record(r, m, &rec, err, errsz);
+    samplers[0] = (vbi_sampler){.t0 = 0.0, .step = r->c.output.step, .fn = record, .user = &rec};
+    if (!st && animate) st = prepare_track(r, samplers + 1, err, errsz);
+    if (!st) st = vbi_simulate_case(&r->c, m, samplers, animate ? 3 : 1, &r->result, err, errsz);
+    if (!st && animate) st = vbi_render_track_finish(r->track, err, errsz);
+    if (!st) r->x_front_at_max = vbi_model_kinematics(m, r->result.t_at_max).x[VBI_FRONT];
+    if (!animate) free_model(&r->model);
+    return st;
 }
 
 typedef struct job_list {
@@ -311,7 +365,7 @@ static void *worker(void *arg)
     vbi_study_run *r;
     while ((r = take(j, &s))) {
         char err[VBI_ERRMSG_SIZE];
-        vbi_status st = simulate_run(r, err, sizeof err);
+        vbi_status st = simulate_run(s, r, err, sizeof err);
         if (!st) continue;
         pthread_mutex_lock(&j->lock);
         if (!j->status) {
