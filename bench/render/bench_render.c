@@ -22,7 +22,8 @@ int main(int argc, char **argv)
     vbi_case_defaults(&c);
     snprintf(c.title, sizeof c.title, "paper case, v0 = 20 m/s");
     const char *dir = "/tmp/vbi-bench-render-frames";
-    vbi_render_output out = {.dir = dir, .write_png = true};
+    vbi_render_output out;
+    vbi_render_output_defaults(&out, dir);
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
             if (vbi_case_set(&c, argv[++i], err, sizeof err)) { fprintf(stderr, "%s\n", err); return 1; }

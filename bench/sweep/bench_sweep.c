@@ -28,7 +28,9 @@ static int run(const vbi_sweep *s, int threads, const char *dir, vbi_sweep_stats
     char err[VBI_ERRMSG_SIZE], cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0) return 1;
-    vbi_sweep_options o = {.threads = threads};
+    vbi_sweep_options o;
+    vbi_sweep_options_defaults(&o);
+    o.threads = threads;
     if (vbi_sweep_execute(s, dir, &o, st, err, sizeof err)) { fprintf(stderr, "%s\n", err); return 1; }
     printf("%2d thread%s  %6ld runs  %8.3f s  %8.1f crossings/s  (worst DAF %.5f at run %ld, %ld failed)\n",
            threads, threads == 1 ? " " : "s", st->computed, st->wall_time, st->rate,

@@ -149,7 +149,8 @@ void vbi_renderer_free(vbi_renderer *r);
 typedef vbi_status (*vbi_frame_sink)(void *user, long frame, const unsigned char *rgba, int width,
                                      int height, char *err, size_t errsz);
 
-/* Where and how vbi_render_frames writes. */
+/* Where and how vbi_render_frames writes; start from
+ * vbi_render_output_defaults (a zeroed struct writes no PNGs). */
 typedef struct vbi_render_output {
     const char *dir;        /* frames go to DIR/frame_00001.png ... */
     const char *video_path; /* if not NULL, also an H.264 MP4 through ffmpeg */
@@ -158,6 +159,9 @@ typedef struct vbi_render_output {
     vbi_frame_sink sink;    /* if not NULL, frames go to it instead of PNG files */
     void *sink_user;
 } vbi_render_output;
+
+/* PNG files into dir, no video, one encoder per CPU, no sink. */
+void vbi_render_output_defaults(vbi_render_output *o, const char *dir);
 
 /* Seconds spent in each stage of vbi_render_frames (wall clock on the
  * rendering thread; encoding is summed over the workers). */

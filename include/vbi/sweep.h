@@ -120,6 +120,8 @@ vbi_status vbi_sweep_run_case(const vbi_sweep *s, long run, vbi_case *c, char *e
 typedef void (*vbi_sweep_progress_fn)(void *user, long done, long total, long computed,
                                       double elapsed);
 
+/* How vbi_sweep_execute runs; the defaults (vbi_sweep_options_defaults) are
+ * all zero, so a zero-initialised struct is the defaults too. */
 typedef struct vbi_sweep_options {
     int threads;           /* 0: every online core */
     int shard_index, shard_count; /* runs k with k % count == index; 0/0 or 0/1: all */
@@ -128,6 +130,10 @@ typedef struct vbi_sweep_options {
     vbi_sweep_progress_fn progress;
     void *progress_user;
 } vbi_sweep_options;
+
+/* Every online core, the whole sweep (no shard), no histories, no run limit,
+ * no progress callback. */
+void vbi_sweep_options_defaults(vbi_sweep_options *o);
 
 typedef struct vbi_sweep_stats {
     long runs;          /* runs of the whole sweep */

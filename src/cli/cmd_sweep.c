@@ -155,6 +155,7 @@ int cmd_sweep(int argc, char **argv)
 {
     cli_case_args args;
     sweep_args sa = {0};
+    vbi_sweep_options_defaults(&sa.opts);
     int rc = cli_parse_case_args(argc, argv, &args, usage, sweep_option, &sa);
     if (rc) return rc < 0 ? 0 : 1;
     if (sa.bad) return 1;

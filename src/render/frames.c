@@ -367,3 +367,8 @@ vbi_status vbi_render_still(vbi_renderer *r, const vbi_render_track *tr, const v
     free(px);
     return st;
 }
+
+void vbi_render_output_defaults(vbi_render_output *o, const char *dir)
+{
+    *o = (vbi_render_output){.dir = dir, .write_png = true};
+}

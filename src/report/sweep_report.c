@@ -320,7 +320,9 @@ vbi_status report_sweep_run(report_sweep *s, const char *build, int threads, cha
     char dir[VBI_PATH_SIZE + 64];
     snprintf(dir, sizeof dir, "%s/sweeps/%s", build, s->id);
     vbi_status st = vbi_make_dirs(dir, err, errsz);
-    vbi_sweep_options o = {.threads = threads};
+    vbi_sweep_options o;
+    vbi_sweep_options_defaults(&o);
+    o.threads = threads;
     vbi_sweep_stats stats;
     if (!st) st = vbi_sweep_execute(s->def, dir, &o, &stats, err, errsz);
     if (!st && !stats.complete) st = vbi_fail(err, errsz, VBI_ERR_IO, "%s: the sweep did not complete", s->source);

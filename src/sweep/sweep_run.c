@@ -442,3 +442,8 @@ vbi_status vbi_sweep_execute(const vbi_sweep *s, const char *out_dir, const vbi_
     free(p);
     return st;
 }
+
+void vbi_sweep_options_defaults(vbi_sweep_options *o)
+{
+    *o = (vbi_sweep_options){0};
+}
