@@ -99,7 +99,28 @@ static void braking_to_a_stop_on_the_span(void)
     CHECK(kinematics_ok, "braking: speed, position and acceleration follow MODEL.md, v = 0 after the stop");
     CHECK(continuous, "braking: deflection continuous across t_stop");
     /* parked afterwards, the beam vibrates about the static deflection of the parked vehicle */
-    CHECK(r.w_mid_max > 0.0 && isfinite(r.w_static_max), "braking: finite peak and reference");
+    /* ...given by hand from MODEL.md's parked solution for the paper vehicle
+     * at x_f = 50 m: q_n = 2 sum W_i phi_n(x_i) / (m L w_n^2), three modes */
+    const double L = 100, mass = 15.3e3, EI = 1.72e11, g = 9.81, m_b = 32025, spacing = 3.624;
+    const double W[2] = {(945 + m_b / 2) * g, (480 + m_b / 2) * g}, xs[2] = {50 - spacing, 50};
+    double w_static = 0;
+    for (int n = 1; n <= 3; n++) {
+        double wn = pow(n * M_PI / L, 2) * sqrt(EI / mass), q = 0;
+        for (int i = 0; i < 2; i++) q += 2 * W[i] * sin(n * M_PI * xs[i] / L) / (mass * L * wn * wn);
+        w_static += q * sin(n * M_PI / 2);
+    }
+    double sum = 0;
+    int count = 0;
+    for (int i = 0; i < rec->n; i++)
+        if (rec->t[i] >= 5.0) { sum += rec->w[i]; count++; }
+    /* over the three fundamental periods after the stop the mean is the
+     * static deflection (0.1 % off: the vehicle's own bounce), the peak above
+     * it and below twice it (a load put down at once gives at most twice) */
+    CHECK(count > 0 && fabs(sum / count - w_static) <= 0.01 * w_static,
+          "braking: mean deflection after the stop %.6g m, parked static %.6g m", sum / count, w_static);
+    CHECK(r.w_mid_max > w_static && r.w_mid_max < 2 * w_static, "braking: peak %.6g m, static %.6g m",
+          r.w_mid_max, w_static);
+    CHECK(isfinite(r.w_static_max), "braking: a finite static reference");
     CHECK(isnan(r.daf), "braking: stops at 50 m, before the static peak: DAF n/a (test_daf.c)");
     free(rec);
 }

@@ -9,6 +9,38 @@
 #include "render_test.h"
 #include "vbi/render.h"
 
+/* The largest 1, 2 or 5 times a power of ten at or below x (x >= 1). */
+static double one_two_five_floor(double x)
+{
+    double p = pow(10, floor(log10(x)));
+    double f = x / p;
+    return (f >= 5 ? 5 : f >= 2 ? 2 : 1) * p;
+}
+
+/* README: auto exaggeration is the 1-2-5 factor that puts the run's peak at
+ * about 5 % of the span (at most). The peak lies between the frames' largest
+ * |w_mid| and their largest sum of |q_n| (a bound on |Y| anywhere), widened a
+ * little for the curve's samples between frames; on a smooth road nothing
+ * else counts. The paper's runs peak at 0.025-0.05 m on a 100 m span: 100. */
+static void check_auto_exaggeration(const vbi_render_track *tr, const vbi_model *m)
+{
+    double lo = 0, hi = 0;
+    for (long i = 0; i < vbi_render_track_frames(tr); i++) {
+        const vbi_frame_state *f = vbi_render_track_frame(tr, i);
+        double sum = 0;
+        for (int n = 0; n < f->modes; n++) sum += fabs(f->q[n]);
+        lo = fmax(lo, fabs(f->w_mid));
+        hi = fmax(hi, sum);
+    }
+    hi *= 1.05;
+    double e = vbi_render_track_exaggeration(tr);
+    double e_lo = one_two_five_floor(0.05 * m->span / hi), e_hi = one_two_five_floor(0.05 * m->span / lo);
+    CHECK(e >= e_lo && e <= e_hi && e == one_two_five_floor(e),
+          "auto exaggeration %g: a 1-2-5 factor in [%g, %g] (peak in [%g, %g] m)", e, e_lo, e_hi, lo, hi);
+    CHECK(e == 100, "the paper's runs peak at 0.025-0.05 m of 100 m: exaggeration %g, want 100 (peak %g-%g m)", e,
+          lo, hi);
+}
+
 static void run(double fps, double time_scale, const char *motion)
 {
     char err[VBI_ERRMSG_SIZE];
@@ -40,7 +72,7 @@ static void run(double fps, double time_scale, const char *motion)
     double y = 0;
     for (int n = 0; n < f->modes; n++) y += f->q[n] * sin((n + 1) * 3.14159265358979323846 / 2);
     CHECK(fabs(y - f->w_mid) < 1e-12, "w_mid %g against the modal sum %g", f->w_mid, y);
-    CHECK(vbi_render_track_exaggeration(tr) >= 1, "an exaggeration factor");
+    check_auto_exaggeration(tr, &m);
     /* every wheel and coordinate; the lead's agree with its own fields */
     CHECK(f->n_wheels == m.n_wheels && f->n_coords == m.n_dofs, "%d wheels, %d coordinates",
           f->n_wheels, f->n_coords);
