@@ -16,6 +16,17 @@ add_custom_command(
 add_custom_target(vbi_report_assets DEPENDS ${VBI_REPORT_ASSETS_C})
 add_dependencies(vbi vbi_report_assets)
 
-target_sources(vbi PRIVATE study.c reference.c extra_figures.c claims.c anim.c html.c report.c sweep_report.c
-               ${VBI_REPORT_ASSETS_C})
+# vbi's version and git commit for the report's provenance, refreshed at every
+# build (the file, and so the build, changes only when the commit does).
+set(VBI_BUILD_INFO_C ${CMAKE_CURRENT_BINARY_DIR}/report_build_info.c)
+add_custom_target(vbi_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DOUT=${VBI_BUILD_INFO_C}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake
+  BYPRODUCTS ${VBI_BUILD_INFO_C}
+  COMMENT "Noting vbi's version and commit"
+  VERBATIM)
+add_dependencies(vbi vbi_build_info)
+
+target_sources(vbi PRIVATE study.c report_ini.c html_text.c html_summary.c reference.c extra_figures.c claims.c anim.c html.c report.c sweep_report.c
+               ${VBI_REPORT_ASSETS_C} ${VBI_BUILD_INFO_C})
 target_link_libraries(vbi PUBLIC PkgConfig::WEBP)

@@ -1,13 +1,17 @@
 /* report.html: one file that opens offline. Every figure and frame is a
- * base64 data URI, the style and the player script are inline, and nothing
- * refers to anything outside the file (no scheme, no "//" at all, so the
- * script's comments are block comments). Text from case files is escaped. */
+ * base64 data URI, the style and the player script are inline, and no
+ * image, style or script refers outside the file (no scheme, no "//" at
+ * all, so the script's comments are block comments); the links to the data
+ * CSVs and vector figures beside it are the only references, and say so.
+ * Text from case files is escaped. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "report/report_internal.h"
+#include "report/html_parts.h"
+#include "report/html_text.h"
 #include "common/decimal.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/io.h"
@@ -31,16 +35,7 @@ static const char *asset(const char *name)
 
 static void esc(FILE *f, const char *s)
 {
-    for (; s && *s; s++) {
-        switch (*s) {
-        case '&': fputs("&amp;", f); break;
-        case '<': fputs("&lt;", f); break;
-        case '>': fputs("&gt;", f); break;
-        case '"': fputs("&quot;", f); break;
-        case '\'': fputs("&#39;", f); break;
-        default: fputc(*s, f);
-        }
-    }
+    html_esc(f, s);
 }
 
 static void b64(FILE *f, const unsigned char *p, size_t n)
@@ -82,10 +77,7 @@ static vbi_status read_bytes(const char *path, unsigned char **out, size_t *n, c
 /* A number with a true minus sign, as the figures print them. */
 static void num(FILE *f, const char *fmt, double v)
 {
-    char buf[64];
-    snprintf(buf, sizeof buf, fmt, v);
-    if (buf[0] == '-') fprintf(f, "\xe2\x88\x92%s", buf + 1);
-    else fputs(buf, f);
+    html_num(f, fmt, v);
 }
 
 /* ---- sections ------------------------------------------------------------ */
@@ -108,85 +100,37 @@ static bool any_other_model(const report_doc *d)
     return false;
 }
 
+/* The report's title: the folder's report.ini, else the one case's title,
+ * else the input's name. */
+static void report_title(FILE *f, const report_doc *d)
+{
+    if (d->meta && d->meta->title[0]) esc(f, d->meta->title);
+    else if (d->n_studies == 1 && d->n_sweeps == 0)
+        esc(f, d->studies[0].base.study.title[0] ? d->studies[0].base.study.title : d->studies[0].base.title);
+    else if (d->n_studies == 0 && d->n_sweeps == 1) esc(f, d->sweeps[0].title);
+    else { fputs("vbi report of ", f); esc(f, d->input); }
+}
+
 static void head(FILE *f, const report_doc *d)
 {
     fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>vbi report: ", f);
+          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>", f);
+    report_title(f, d);
+    fprintf(f, "</title>\n<style>%s</style>\n</head>\n<body>\n<header class=\"top\">\n<h1>", asset("report.css"));
+    report_title(f, d);
+    fputs("</h1>\n", f);
+    if (d->meta && d->meta->citation[0]) {
+        fputs("<p class=\"citation\">", f);
+        esc(f, d->meta->citation);
+        fputs("</p>\n", f);
+    }
+    fputs("<p class=\"muted\">vbi report of <code>", f);
     esc(f, d->input);
-    fprintf(f, "</title>\n<style>%s</style>\n</head>\n<body>\n", asset("report.css"));
-    fputs("<h1>Vehicle-bridge interaction at uniformly variable speed</h1>\n<p class=\"muted\">vbi report of <code>", f);
-    esc(f, d->input);
-    fputs("</code>", f);
-    if (d->command) { fputs(", made by <code>", f); esc(f, d->command); fputs("</code>", f); }
-    fputs(". Model: MODEL.md (planar half vehicle, modal beam; the paper is Li, Chen, Mao, Qian, "
-          "Nonlinear Engineering 2016, DOI 10.1515/nleng-2016-0007)", f);
+    fputs("</code>. Model: MODEL.md (planar vehicles on a modal Euler&ndash;Bernoulli beam", f);
     if (any_other_model(d))
-        fputs(", with the vehicles and roads the cases set (half car, quarter car, sprung mass or moving "
-              "force, one or several; smooth or profiled roads: README.md, \"Case files\")", f);
-    fputs(". Deflections are downward positive.</p>\n<nav>", f);
-    if (d->n_studies > 0)
-        fputs("<a href=\"#parameters\">Parameters</a><a href=\"#frequencies\">Natural frequencies</a>"
-              "<a href=\"#studies\">Studies</a>", f);
-    if (d->n_sweeps > 0) fputs("<a href=\"#sweeps\">Sweeps</a>", f);
-    if (any_claim_tested(d)) fputs("<a href=\"#claims\">Claims</a>", f);
-    bool any_anim = false;
-    for (int i = 0; i < d->n_studies; i++) any_anim |= d->animations[i].n_frames > 0;
-    if (any_anim) fputs("<a href=\"#animation\">Animation</a>", f);
-    fputs("<a href=\"#method\">Method</a></nav>\n", f);
-}
-
-/* Every case key with the values the report's runs use (several when runs differ). */
-/* Unit and meaning of "section.key" or "vehicle.NAME.key" (a [vehicle] or
- * [motion] key's); false for the study's own keys and the title. */
-static bool key_doc(const char *key, const char **unit, const char **help)
-{
-    const char *last = strrchr(key, '.') + 1;
-    bool named = strchr(key, '.') != last - 1;
-    const char *section, *name;
-    for (int k = 0; vbi_case_key_info(k, &section, &name, unit, help); k++) {
-        if (strcmp(name, last) != 0) continue;
-        if (named ? strcmp(section, "vehicle") == 0 || strcmp(section, "motion") == 0
-                  : strncmp(key, section, strlen(section)) == 0 && key[strlen(section)] == '.')
-            return strcmp(section, "study") != 0 && strcmp(name, "title") != 0;
-    }
-    return false;
-}
-
-static void parameters(FILE *f, const report_doc *d)
-{
-    fputs("<h2 id=\"parameters\">Case parameters</h2>\n<p>Every key of the cases, with all the values "
-          "the runs of this report use (a study's own keys are listed with its figure).</p>\n"
-          "<table><tr><th>key</th><th>value</th><th>unit</th><th>meaning</th></tr>\n", f);
-    char key[96];
-    const vbi_case *first = &d->studies[0].runs[0].c;
-    for (int k = 0; vbi_case_key_at(first, k, key, sizeof key); k++) {
-        const char *unit = "", *help = "";
-        if (!key_doc(key, &unit, &help)) continue; /* shown with each study */
-        char values[8][128];
-        int n_values = 0;
-        bool more = false;
-        for (int s = 0; s < d->n_studies; s++)
-            for (int r = 0; r < d->studies[s].n_runs; r++) {
-                char v[128];
-                if (vbi_case_get(&d->studies[s].runs[r].c, key, v, sizeof v)) continue;
-                bool seen = false;
-                for (int i = 0; i < n_values; i++) seen |= strcmp(values[i], v) == 0;
-                if (seen) continue;
-                if (n_values == 8) { more = true; continue; }
-                snprintf(values[n_values++], sizeof values[0], "%s", v);
-            }
-        fputs("<tr><td><code>", f);
-        esc(f, key);
-        fputs("</code></td><td>", f);
-        for (int i = 0; i < n_values; i++) { if (i) fputs(", ", f); esc(f, values[i]); }
-        if (more) fputs(", \xe2\x80\xa6", f);
-        fputs("</td><td>", f);
-        esc(f, unit);
-        fputs("</td><td>", f);
-        esc(f, help);
-        fputs("</td></tr>\n", f);
-    }
-    fputs("</table>\n", f);
+        fputs("; the vehicles and roads the cases set: half car, quarter car, sprung mass or moving "
+              "force, one or several; smooth or profiled roads, README.md, \"Case files\"", f);
+    fputs("). Deflections are downward positive.</p>\n</header>\n", f);
 }
 
 static void frequencies(FILE *f, const report_doc *d)
@@ -202,13 +146,13 @@ static void frequencies(FILE *f, const report_doc *d)
     vbi_model_free(&m); /* only its frequencies are needed below */
     fputs("<p>Of the simply supported beam, &omega;<sub>n</sub> = (n&pi;/L)&sup2;&radic;(EI/m), for the bridge of ", f);
     esc(f, d->studies[0].path);
-    fputs(":</p>\n<table><tr><th>mode n</th><th>&omega;<sub>n</sub> (rad/s)</th><th>f<sub>n</sub> (Hz)</th>"
+    fputs(":</p>\n<div class=\"tablebox\"><table><tr><th>mode n</th><th>&omega;<sub>n</sub> (rad/s)</th><th>f<sub>n</sub> (Hz)</th>"
           "<th>period T<sub>n</sub> (s)</th></tr>\n", f);
     for (int n = 0; n < m.modes && n < 20; n++) {
         fprintf(f, "<tr><td class=\"n\">%d</td><td class=\"n\">%.4f</td><td class=\"n\">%.4f</td><td class=\"n\">%.4f</td></tr>\n",
                 n + 1, m.omega[n], m.omega[n] / (2 * M_PI), 2 * M_PI / m.omega[n]);
     }
-    fputs("</table>\n", f);
+    fputs("</table></div>\n", f);
     if (m.modes > 20) fprintf(f, "<p class=\"muted\">(%d modes; the first 20 shown.)</p>\n", m.modes);
     bool differ = false;
     for (int s = 0; s < d->n_studies; s++)
@@ -234,7 +178,7 @@ static void summary_table(FILE *f, const vbi_study *s)
     /* the lead half car's two axles, unless every run is drawn wheel by wheel */
     bool axles = false;
     for (int i = 0; i < s->n_runs; i++) axles |= s->runs[i].n_wheels == 0;
-    fputs("<table><tr><th>run</th><th>peak w (mm)</th><th>t of peak (s)</th><th>x<sub>f</sub> at peak (m)</th>"
+    fputs("<div class=\"tablebox\"><table><tr><th>run</th><th>peak w (mm)</th><th>t of peak (s)</th><th>x<sub>f</sub> at peak (m)</th>"
           "<th>static w (mm)</th><th>DAF</th>", f);
     if (axles) fputs("<th>min P<sub>rear</sub> (kN)</th><th>min P<sub>front</sub> (kN)</th>", f);
     fputs("<th>stop time (s)</th><th>run ends (s)</th><th>lift-off</th></tr>\n", f);
@@ -258,7 +202,7 @@ static void summary_table(FILE *f, const vbi_study *s)
         fputs("</td><td class=\"n\">", f);
         num(f, "%.3f", 1e3 * x->w_static_max);
         fputs("</td><td class=\"n\">", f);
-        num(f, "%.4f", x->daf);
+        html_daf(f, x);
         fputs("</td><td class=\"n\">", f);
         if (axles && r->n_wheels > 0) fputs("&mdash;</td><td class=\"n\">&mdash;</td><td class=\"n\">", f);
         else if (axles) {
@@ -273,13 +217,13 @@ static void summary_table(FILE *f, const vbi_study *s)
         num(f, "%.3f", x->t_end);
         fprintf(f, "</td><td>%s</td></tr>\n", x->lift_off ? "<b>yes</b>" : "no");
     }
-    fputs("</table>\n", f);
+    fputs("</table></div>\n", f);
 }
 
 /* Every wheel's smallest contact force and its lift-off, for the runs drawn wheel by wheel. */
 static void wheel_table(FILE *f, const vbi_study *s)
 {
-    fputs("<table class=\"wheels\"><tr><th>run</th><th>wheel</th><th>min P (kN)</th><th>t of min P (s)</th>"
+    fputs("<div class=\"tablebox\"><table class=\"wheels\"><tr><th>run</th><th>wheel</th><th>min P (kN)</th><th>t of min P (s)</th>"
           "<th>lift-off</th></tr>\n", f);
     for (int i = 0; i < s->n_runs; i++) {
         const vbi_study_run *r = &s->runs[i];
@@ -305,7 +249,7 @@ static void wheel_table(FILE *f, const vbi_study *s)
             fputs("</td></tr>\n", f);
         }
     }
-    fputs("</table>\n", f);
+    fputs("</table></div>\n", f);
 }
 
 /* Each run against each column of the study's reference. */
@@ -313,7 +257,7 @@ static void reference_table(FILE *f, const report_doc *d, int i)
 {
     const vbi_study *s = &d->studies[i];
     const vbi_reference *ref = s->reference;
-    fprintf(f, "<table class=\"reference\"><tr><th>run</th>"
+    fprintf(f, "<div class=\"tablebox\"><table class=\"reference\"><tr><th>run</th>"
                "<th>reference</th><th>our peak w (mm)</th><th>its peak w (mm)</th><th>peak difference</th>"
                "<th>largest gap</th><th>compared over t (s)</th><th>points</th></tr>\n");
     for (int r = 0; r < s->n_runs; r++) {
@@ -348,7 +292,7 @@ static void reference_table(FILE *f, const report_doc *d, int i)
             fprintf(f, "</td><td class=\"n\">%ld</td></tr>\n", g.points);
         }
     }
-    fputs("</table>\n<p class=\"muted\">Reference <code>", f);
+    fputs("</table></div>\n<p class=\"muted\">Reference <code>", f);
     esc(f, ref->path);
     fprintf(f, "</code>, drawn dashed in the deflection figure. Peak difference = (our peak &minus; its peak) / its peak, "
                "our peak being the run's largest mid-span deflection located between steps, its the largest value "
@@ -396,7 +340,9 @@ static vbi_status extra_figures(FILE *f, const report_doc *d, int i, report_extr
             wheels = true;
             fputs("<h4>Contact forces</h4>\n", f);
         }
-        fputs("<figure data-figure=\"", f);
+        fputs("<figure id=\"fig-", f);
+        esc(f, x->id);
+        fputs("\" data-figure=\"", f);
         esc(f, x->id);
         fputs("\">", f);
         vbi_status st = embed_png(f, d, x->file, &x->layout, s->base.figure.scale, alt[x->kind], err, errsz);
@@ -495,7 +441,7 @@ static vbi_status studies(FILE *f, const report_doc *d, char *err, size_t errsz)
         esc(f, s->base.study.title[0] ? s->base.study.title : s->base.title);
         fputs("</h3>\n", f);
         if (s->description) { fputs("<div class=\"desc\">", f); esc(f, s->description); fputs("</div>\n", f); }
-        fprintf(f, "<figure data-figure=\"%s\">", s->id);
+        fprintf(f, "<figure id=\"fig-%s\" data-figure=\"%s\">", s->id, s->id);
         figure_img(f, d, i, png, n);
         free(png);
         study_caption(f, d, i);
@@ -523,8 +469,8 @@ static vbi_status sweep_figure(FILE *f, const report_doc *d, const report_sweep 
     if (st) return st;
     int scale = s->scale > 0 ? s->scale : 1;
     /* where the data landed in the PNG's pixels, for readers that overlay or check it */
-    fprintf(f, "<figure data-figure=\"%s-%s\" data-area=\"%.2f %.2f %.2f %.2f\" data-range=\"%.9g %.9g %.9g %.9g\"",
-            s->id, kind, l->area_x, l->area_y, l->area_w, l->area_h, l->x_lo, l->x_hi, l->y_lo, l->y_hi);
+    fprintf(f, "<figure id=\"fig-%s-%s\" data-figure=\"%s-%s\" data-area=\"%.2f %.2f %.2f %.2f\" data-range=\"%.9g %.9g %.9g %.9g\"",
+            s->id, kind, s->id, kind, l->area_x, l->area_y, l->area_w, l->area_h, l->x_lo, l->x_hi, l->y_lo, l->y_hi);
     if (l->bar_w > 0)
         fprintf(f, " data-bar=\"%.2f %.2f %.2f %.2f\" data-z=\"%.9g %.9g\"", l->bar_x, l->bar_y, l->bar_w, l->bar_h,
                 l->z_lo, l->z_hi);
@@ -540,7 +486,7 @@ static vbi_status sweep_figure(FILE *f, const report_doc *d, const report_sweep 
 /* Keys, ranges, runs and failures: what the sweep was. */
 static void sweep_definition(FILE *f, const report_sweep *s)
 {
-    fputs("<table><tr><th>swept key</th><th>from</th><th>to</th><th>values</th><th>unit</th></tr>\n", f);
+    fputs("<div class=\"tablebox\"><table><tr><th>swept key</th><th>from</th><th>to</th><th>values</th><th>unit</th></tr>\n", f);
     for (int k = 0; k < s->n_keys; k++) {
         fputs("<tr><td><code>", f);
         esc(f, s->keys[k]);
@@ -549,10 +495,10 @@ static void sweep_definition(FILE *f, const report_sweep *s)
         fputs("</td><td class=\"n\">", f);
         num(f, "%.6g", s->key_hi[k]);
         fprintf(f, "</td><td class=\"n\">%ld</td><td>", s->key_count[k]);
-        esc(f, report_key_unit(s->keys[k]));
+        html_unit(f, report_key_unit(s->keys[k]));
         fputs("</td></tr>\n", f);
     }
-    fprintf(f, "</table>\n<p data-sweep-runs=\"%ld\" data-sweep-failed=\"%ld\">%ld runs, %ld failed "
+    fprintf(f, "</table></div>\n<p data-sweep-runs=\"%ld\" data-sweep-failed=\"%ld\">%ld runs, %ld failed "
                "(grey cells in the map). Worst case: <b class=\"worst\">", s->rows, s->failed, s->rows, s->failed);
     esc(f, s->worst_label);
     fprintf(f, "</b> (run %ld).", s->grid.worst_run);
@@ -567,7 +513,7 @@ static void sweep_definition(FILE *f, const report_sweep *s)
 static void sweep_worst_table(FILE *f, const report_sweep *s)
 {
     char field[256];
-    fprintf(f, "<p>The %d runs of largest DAF:</p>\n<table class=\"worst-runs\"><tr>", s->n_worst);
+    fprintf(f, "<p>The %d runs of largest DAF:</p>\n<div class=\"tablebox\"><table class=\"worst-runs\"><tr>", s->n_worst);
     for (int i = 0; sweep_field(s->header, i, field, sizeof field); i++) { fputs("<th>", f); esc(f, field); fputs("</th>", f); }
     fputs("</tr>\n", f);
     for (int r = 0; r < s->n_worst; r++) {
@@ -584,7 +530,7 @@ static void sweep_worst_table(FILE *f, const report_sweep *s)
         }
         fputs("</tr>\n", f);
     }
-    fputs("</table>\n", f);
+    fputs("</table></div>\n", f);
 }
 
 static vbi_status sweeps(FILE *f, const report_doc *d, char *err, size_t errsz)
@@ -636,7 +582,7 @@ static void claims(FILE *f, const report_doc *d)
           "(src/report/claims.c), read only the numbers, and are not tuned to any answer: a claim may "
           "well not hold. The peak of a run is its largest mid-span deflection from t = 0 to the end of "
           "the run (see Method). Claims with no runs of the values they name are marked not tested.</p>\n"
-          "<table><tr><th>claim</th><th>statement</th><th>verdict</th><th>numbers</th><th>rule</th></tr>\n", f);
+          "<div class=\"tablebox\"><table class=\"claims\"><tr><th>claim</th><th>statement</th><th>verdict</th><th>numbers</th><th>rule</th></tr>\n", f);
     static const char *cls[] = {"untested", "holds", "partly", "fails"};
     for (int i = 0; i < VBI_CLAIMS; i++) {
         const vbi_claim *c = &d->claims[i];
@@ -649,7 +595,7 @@ static void claims(FILE *f, const report_doc *d)
         esc(f, c->rule);
         fputs("</td></tr>\n", f);
     }
-    fputs("</table>\n", f);
+    fputs("</table></div>\n", f);
 }
 
 /* How many frames to skip so the animations fit the size budget: the
@@ -697,24 +643,38 @@ static void player(FILE *f, const report_doc *d, int i, long stride, const unsig
     const vbi_study *s = &d->studies[i];
     long kept = (a->n_frames + stride - 1) / stride;
     *embedded += kept;
-    fprintf(f, "<section id=\"anim-%s\"><h3>", s->id);
-    esc(f, s->base.title);
-    fputs("</h3>\n", f);
-    fprintf(f, "<p>%ld frames of %d&times;%d px, %.3g simulated s apart", kept, a->width, a->height, a->frame_step * (double)stride);
+    fprintf(f, "<section id=\"anim-%s\" class=\"animation\"><p>The crossing of <a href=\"#study-%s\">", s->id, s->id);
+    esc(f, s->id);
+    fputs("</a>", f);
+    if (s->varies) {
+        char label[160];
+        report_run_label(s, &s->runs[0], label, sizeof label);
+        fputs(" (", f);
+        esc(f, label);
+        fputs(")", f);
+    }
+    fprintf(f, ": %ld frames of %d&times;%d px, %.3g simulated s apart", kept, a->width, a->height,
+            a->frame_step * (double)stride);
     if (stride > 1)
         fprintf(f, " (every %ld%s of the %ld rendered frames, so that report.html stays within %.0f MB)", stride,
                 stride == 2 ? "nd" : stride == 3 ? "rd" : "th", a->n_frames, (double)d->max_bytes / 1e6);
-    fprintf(f, "; at 1&times; the animation runs %g simulated s per second. Keys: &larr; &rarr; step, space plays "
-               "and pauses.</p>\n", a->frame_step * a->fps);
-    fprintf(f, "<div class=\"player\" id=\"player-%s\" data-frame=\"0\" data-dt=\"%.9g\" data-interval=\"%.6g\" "
+    fprintf(f, "; at 1&times; the animation runs %g simulated s per second. Click the player, then: &larr; &rarr; "
+               "step, space plays and pauses, Home and End.</p>\n", a->frame_step * a->fps);
+    fprintf(f, "<div class=\"player\" tabindex=\"0\" aria-label=\"animation player\" id=\"player-%s\" data-frame=\"0\" data-dt=\"%.9g\" data-interval=\"%.6g\" "
                "data-x-lo=\"%.9g\" data-x-hi=\"%.9g\" data-area-left=\"%.6f\" data-area-width=\"%.6f\" "
                "data-area-top=\"%.6f\" data-area-height=\"%.6f\">\n",
             s->id, a->frame_step * (double)stride, 1000.0 * (double)stride / a->fps, l->x_lo, l->x_hi,
             l->area_x / l->width, l->area_w / l->width, l->area_y / l->height, l->area_h / l->height);
     fprintf(f, "<div class=\"stage\"><img alt=\"animation frame\" width=\"%d\" height=\"%d\"></div>\n", a->width, a->height);
     fputs("<div class=\"controls\">"
-          "<button class=\"play\" type=\"button\">Play</button>"
+          "<button class=\"first\" type=\"button\" title=\"first frame (Home)\" aria-label=\"first frame\">&#x23EE;</button>"
+          "<button class=\"prev\" type=\"button\" title=\"previous frame (&larr;)\" aria-label=\"previous frame\">&#x25C0;</button>"
+          "<button class=\"play\" type=\"button\" aria-pressed=\"false\">Play</button>"
+          "<button class=\"next\" type=\"button\" title=\"next frame (&rarr;)\" aria-label=\"next frame\">&#x25B6;</button>"
+          "<button class=\"last\" type=\"button\" title=\"last frame (End)\" aria-label=\"last frame\">&#x23ED;</button>"
           "<input class=\"slider\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" step=\"1\" aria-label=\"frame\">"
+          "<label>at the end <select class=\"mode\"><option value=\"loop\" selected>loop</option>"
+          "<option value=\"once\">stop</option><option value=\"reflect\">reflect</option></select></label>"
           "<label>speed <select class=\"speed\"><option value=\"0.25\">0.25&times;</option><option value=\"0.5\">"
           "0.5&times;</option><option value=\"1\" selected>1&times;</option><option value=\"2\">2&times;</option>"
           "<option value=\"4\">4&times;</option></select></label><span class=\"readout\"></span></div>\n", f);
@@ -741,7 +701,7 @@ static vbi_status animations(FILE *f, const report_doc *d, size_t fixed, long *e
         return vbi_fail(err, errsz, VBI_ERR_INPUT,
                         "the animation does not fit report.html's %.0f MB budget even with one frame; "
                         "lower render.width/render.height", (double)d->max_bytes / 1e6);
-    fputs("<h2 id=\"animation\">Animation</h2>\n", f);
+    fputs("<h3 id=\"animation\">Animation</h3>\n", f);
     for (int i = 0; i < d->n_studies; i++) {
         if (d->animations[i].n_frames == 0) continue;
         char path[VBI_PATH_SIZE + 128];
@@ -770,9 +730,10 @@ static void method(FILE *f, const report_doc *d)
           "Euler&ndash;Bernoulli influence line under the two static axle loads.</li>\n"
           "<li>Contact force P = W + tyre force &minus; traction &middot; deck slope; lift-off means P went "
           "negative (reported, not hidden).</li>\n"
-          "<li>Figures are drawn by vbi's own off-screen OpenGL renderer: colours of Okabe &amp; Ito's "
-          "colour-blind-safe palette and a distinct dash pattern per curve. Their samples, at "
-          "<code>output.step</code>, are in <code>data/</code>.</li>\n", f);
+          "<li>Figures are drawn by vbi's own plotter (src/render/plot.c): colours of Okabe &amp; Ito's "
+          "colour-blind-safe palette and a distinct dash pattern per curve. Each is in this file as a PNG "
+          "(off-screen OpenGL) and beside it in <code>figures/</code> as PNG and SVG (vector, for papers, "
+          "linked under each figure); their samples, at <code>output.step</code>, are in <code>data/</code>.</li>\n", f);
     bool reference = false, road = false, wheels = false;
     for (int i = 0; i < d->n_studies; i++) {
         reference |= d->studies[i].reference != NULL;
@@ -798,7 +759,9 @@ static void method(FILE *f, const report_doc *d)
               "(perceptually uniform, colour-blind safe, legible in grey) over the range of the sweep's DAFs; "
               "grey cells are runs that failed. The ring marks the largest DAF. The curves of DAF against speed "
               "are rows of the map; a failed run is left out of its curve.</li>\n", f);
-    fputs("<li>Nothing in this file refers outside it: images, style and script are inline.</li>\n</ul>\n", f);
+    fputs("<li>This file opens on its own: its images, style and script are inline. Only the links to the data "
+          "CSVs and the SVG figures point outside it, to the <code>data/</code> and <code>figures/</code> folders "
+          "written beside it; keep them together to follow those links.</li>\n</ul>\n", f);
 }
 
 /* The size of everything but the animation frames, for the budget. */
@@ -838,18 +801,25 @@ vbi_status report_html_write(const report_doc *d, const char *path, size_t *byte
     vbi_status st = vbi_atomic_open(&af, path, err, errsz);
     if (st) return st;
     FILE *f = af.f;
+    bool any_claims = any_claim_tested(d), any_animation = false;
+    for (int i = 0; i < d->n_studies; i++) any_animation |= d->animations[i].n_frames > 0;
     head(f, d);
-    if (d->n_studies > 0) {
-        parameters(f, d);
+    html_contents(f, d, any_claims, any_animation);
+    fputs("<main>\n", f);
+    html_summary(f, d, any_claims);
+    st = animations(f, d, fixed_size(d), frames_embedded, err, errsz);
+    fputs("</section>\n", f);
+    if (!st) st = studies(f, d, err, errsz);
+    if (!st) st = sweeps(f, d, err, errsz);
+    if (!st && any_claims) claims(f, d);
+    if (!st && d->n_studies > 0) {
+        html_parameters(f, d);
         frequencies(f, d);
     }
-    st = studies(f, d, err, errsz);
-    if (!st) st = sweeps(f, d, err, errsz);
-    if (!st && any_claim_tested(d)) claims(f, d);
-    if (!st) st = animations(f, d, fixed_size(d), frames_embedded, err, errsz);
     if (!st) {
         method(f, d);
-        fprintf(f, "<script>%s</script>\n</body>\n</html>\n", asset("player.js"));
+        html_provenance(f, d);
+        fprintf(f, "</main>\n<script>%s</script>\n</body>\n</html>\n", asset("player.js"));
     }
     long size = ftell(f);
     if (st) { vbi_atomic_abandon(&af); return st; }

@@ -62,7 +62,7 @@ static vbi_status list_folder(const char *input, report_inputs *in, char *err, s
     vbi_status st = VBI_OK;
     char path[VBI_PATH_SIZE * 2];
     while (!st && (e = readdir(dir))) {
-        if (e->d_name[0] == '.') continue;
+        if (e->d_name[0] == '.' || strcmp(e->d_name, REPORT_INI) == 0) continue; /* report.ini: report_ini.c */
         snprintf(path, sizeof path, "%s%s%s", input, input[strlen(input) - 1] == '/' ? "" : "/", e->d_name);
         if (is_case_file(e->d_name)) {
             if (report_is_sweep_case(path)) st = add_input(in->sweeps, &in->n_sweeps, path, input, err, errsz);
@@ -309,7 +309,7 @@ static vbi_status draw_figure(vbi_figure_renderer *fr, const vbi_study *s, const
         n_curves += s->reference->n_columns;
     }
     vbi_figure f = {
-        .title = s->base.study.title[0] ? s->base.study.title : s->base.title,
+        .title = NULL, /* the report's heading over the figure names it: one title, not two */
         .x_label = time_axis ? "time t (s)" : "front axle position x_f (m)",
         .y_label = "mid-span deflection w (mm, downward +)",
         .x_lo = time_axis ? 0.0 : NAN, .x_hi = NAN, .y_from_zero = true,
@@ -368,6 +368,7 @@ typedef struct report_work {
     report_extras *extras;
     report_animation *animations;
     vbi_claim_point *points;
+    report_meta meta;
 } report_work;
 
 static void work_free(report_work *w)
@@ -418,7 +419,9 @@ static vbi_status load_all(report_work *w, const char *input, const vbi_report_o
         return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
     for (int i = 0; i < w->n && !st; i++) st = vbi_study_load(&w->studies[i], w->in.cases[i], o->sets, o->n_sets,
                                                           err, errsz);
+    if (!st) qsort(w->studies, (size_t)w->n, sizeof *w->studies, report_by_title);
     unique_ids(w->studies, w->n);
+    if (!st) st = report_meta_read(input, &w->meta, err, errsz);
     for (int i = 0; i < w->n_sweeps && !st; i++) st = report_sweep_open(&w->sweeps[i], w->in.sweeps[i], o->sets,
                                                                    o->n_sets, err, errsz);
     unique_sweep_ids(w);
@@ -515,7 +518,7 @@ static vbi_status build(report_work *w, const char *input, const char *build_dir
     if (!st) st = make_animations(w, o, stats, err, errsz);
     stats->seconds_animation = vbi_wall_seconds() - t2;
     if (st) return st;
-    report_doc d = {.input = input, .command = o->command, .build_dir = build_dir, .studies = w->studies,
+    report_doc d = {.input = input, .command = o->command, .meta = &w->meta, .build_dir = build_dir, .studies = w->studies,
                     .n_studies = w->n, .figures = w->figures, .extras = w->extras, .animations = w->animations,
                     .sweeps = w->sweeps, .n_sweeps = w->n_sweeps,
                     .max_bytes = o->max_bytes};

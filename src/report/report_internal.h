@@ -172,9 +172,30 @@ const char *report_key_unit(const char *key);
 /* The short name of a key in labels: "v0", "a", else the key. */
 const char *report_key_name(const char *key);
 
+/* ---- the case folder's report.ini (report_ini.c) ------------------------- */
+
+#define REPORT_INI "report.ini"
+
+typedef struct report_meta {
+    char title[256];    /* [report] title: the report's heading; "" if not given */
+    char citation[512]; /* [report] citation: the work the cases reproduce; "" if none */
+} report_meta;
+
+/* Reads input/report.ini when input is a folder that has one; leaves *m
+ * empty otherwise. Fails with "FILE:LINE: ..." on an unknown key. */
+vbi_status report_meta_read(const char *input, report_meta *m, char *err, size_t errsz);
+
+/* qsort order of studies: by their titles, numbers in them by value
+ * ("verification 2" before "verification 10"), then by file. */
+int report_by_title(const void *a, const void *b);
+
+/* What built this vbi (report_build_info.c, written at build time). */
+extern const char vbi_report_version[], vbi_report_commit[];
+
 typedef struct report_doc {
     const char *input;       /* as given on the command line */
     const char *command;     /* how the report was made, or NULL */
+    const report_meta *meta; /* the folder's title and citation (empty fields: none) */
     const char *build_dir;   /* where figures/ lies while the report is built */
     vbi_study *studies;
     int n_studies;

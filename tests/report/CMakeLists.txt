@@ -46,5 +46,6 @@ add_test(NAME report_sweep
          COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DCHECK=$<TARGET_FILE:report_check_html>
                  -DCHECK_SWEEP=$<TARGET_FILE:report_check_sweep> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
+# it compares two reports byte for byte: their date (the one clock-dependent field) is fixed
 set_tests_properties(report_sweep PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
-                     ENVIRONMENT "${VBI_GL_TEST_ENV}")
+                     ENVIRONMENT "${VBI_GL_TEST_ENV};SOURCE_DATE_EPOCH=1700000000")

@@ -1,0 +1,29 @@
+/* The parts of report.html that html.c writes around its figures
+ * (html_summary.c). */
+#ifndef VBI_REPORT_HTML_PARTS_H
+#define VBI_REPORT_HTML_PARTS_H
+
+#include <stdio.h>
+
+#include "report/report_internal.h"
+
+/* The sticky bar: the summary, every figure, the claims and the appendices. */
+void html_contents(FILE *f, const report_doc *d, bool any_claims, bool any_animation);
+
+/* Opens <section id="summary"> and writes its tables (the caller adds the
+ * animation and closes it). */
+void html_summary(FILE *f, const report_doc *d, bool any_claims);
+
+/* The keys that differ from the defaults or define the model; every key folded. */
+void html_parameters(FILE *f, const report_doc *d);
+
+/* vbi's version and commit, SUNDIALS's version, the date and the command. */
+void html_provenance(FILE *f, const report_doc *d);
+
+/* True when the run's DAF means something; else *reason says why not. */
+bool report_daf_shown(const vbi_run_result *x, const char **reason);
+
+/* The run's DAF, or "n/a (reason)". */
+void html_daf(FILE *f, const vbi_run_result *x);
+
+#endif
