@@ -61,8 +61,9 @@ void html_contents(FILE *f, const report_doc *d, bool any_claims, bool any_anima
 
 bool report_daf_shown(const vbi_run_result *x, const char **reason)
 {
-    *reason = "no static peak";
-    return isfinite(x->daf) && x->w_static_max > 0;
+    /* the run result's rule (vbi_daf_defined) says whether and why not */
+    *reason = x->daf_na_reason[0] ? x->daf_na_reason : "no static peak";
+    return isfinite(x->daf);
 }
 
 /* The DAF of a run, or "n/a (why)". */
