@@ -13,6 +13,7 @@
 #include "report/html_parts.h"
 #include "report/html_text.h"
 #include "common/decimal.h"
+#include "common/number_text.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/io.h"
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "common/decimal.h"
+#include "common/number_text.h"
 #include "report/html_text.h"
 
 void html_esc(FILE *f, const char *s)
@@ -42,7 +43,7 @@ void html_num(FILE *f, const char *fmt, double v)
 {
     char buf[64];
     if (isnan(v)) { fputs("&mdash;", f); return; }
-    snprintf(buf, sizeof buf, fmt, v);
+    number_text_format(buf, sizeof buf, fmt, v); /* the true minus, no "-0" */
     put_number_text(f, buf);
 }
 
