@@ -1,6 +1,6 @@
 #!/bin/sh
 # Headless Chromium opens the small report from file://: no console
-# message, the player advances when played, and the screenshot is not blank.
+# message, the player stays put unless played, and the screenshot is not blank.
 #   browser.sh VBI CHECK_PNG SRC OUT
 # Exits 77 (skipped) when chromium is not installed.
 set -u
@@ -20,12 +20,11 @@ run_chromium() { # profile, then chromium's own arguments
         --user-data-dir="$profile" --enable-logging=stderr --v=0 "$@"
 }
 
-# played for 8 s of virtual time (it runs slow while frames decode): the player's data-frame must have moved on
-run_chromium "$OUT/p1" --virtual-time-budget=8000 --dump-dom "$URL#autoplay" >"$OUT/dom.html" 2>"$OUT/dom.log"
+# playing (#autoplay, buttons, keys) is checked by browser_check.js over the
+# DevTools protocol, which waits in real time: a virtual-time budget ran out
+# before the first tick on a loaded machine.
+run_chromium "$OUT/p1" --virtual-time-budget=2000 --dump-dom "$URL" >"$OUT/dom.html" 2>"$OUT/dom.log"
 if ! grep -q 'id="player-anim"' "$OUT/dom.html"; then echo "no player in the DOM"; cat "$OUT/dom.log"; exit 1; fi
-frame=$(sed -n 's/.*id="player-anim"[^>]*data-frame="\([0-9]*\)".*/\1/p;s/.*data-frame="\([0-9]*\)"[^>]*id="player-anim".*/\1/p' "$OUT/dom.html" | head -n 1)
-echo "player shows frame ${frame:-none} after 8 s of virtual play"
-if [ -z "$frame" ] || [ "$frame" -lt 2 ]; then echo "the player did not advance when played"; exit 1; fi
 if grep -q 'data-js-error="' "$OUT/dom.html"; then echo "a script error:"; grep -o 'data-js-error="[^"]*"' "$OUT/dom.html"; exit 1; fi
 # not played: it stays on the first frame
 run_chromium "$OUT/p2" --virtual-time-budget=2000 --dump-dom "$URL" >"$OUT/dom0.html" 2>>"$OUT/dom.log"
