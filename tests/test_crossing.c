@@ -8,7 +8,10 @@
 
 #define MAX_ROWS 20000
 
+/* What history.csv records of the lead vehicle: its motion by
+ * vbi_model_kinematics, its axles and body from the sample's wheels and state. */
 typedef struct recorded {
+    const vbi_model *m;
     int n;
     double t[MAX_ROWS], x_front[MAX_ROWS], v[MAX_ROWS], a[MAX_ROWS], w[MAX_ROWS];
     double u_body[MAX_ROWS];
@@ -20,14 +23,16 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
     recorded *rec = user;
     if (rec->n == MAX_ROWS) { snprintf(msg, msgsz, "too many rows"); return 1; }
     int i = rec->n++;
+    const vbi_kinematics kin = vbi_model_kinematics(rec->m, s->t);
+    const vbi_lead_axles lead = vbi_model_lead_axles(rec->m);
     rec->t[i] = s->t;
-    rec->x_front[i] = s->kin.x[VBI_FRONT];
-    rec->v[i] = s->kin.v;
-    rec->a[i] = s->kin.a;
+    rec->x_front[i] = kin.x[VBI_FRONT];
+    rec->v[i] = kin.v;
+    rec->a[i] = kin.a;
     rec->w[i] = s->w_mid;
-    rec->u_body[i] = s->u_body;
+    rec->u_body[i] = s->state[lead.body];
     for (int n = 0; n < s->modes; n++) rec->last_q[n] = s->q[n];
-    for (int k = 0; k < VBI_AXLES; k++) rec->last_u[k] = s->u[k];
+    for (int k = 0; k < VBI_AXLES; k++) rec->last_u[k] = s->wheels[lead.wheel[k]].mass_displacement;
     return 0;
 }
 
@@ -38,6 +43,7 @@ static vbi_run_result run_case(const char *const *sets, recorded *rec, double st
     test_model(m, &c);
     vbi_run_result r;
     char err[VBI_ERRMSG_SIZE];
+    if (rec) rec->m = m;
     vbi_sampler s = {.t0 = 0.0, .step = step, .fn = record, .user = rec};
     vbi_status st = vbi_simulate_case(&c, m, rec ? &s : NULL, rec ? 1 : 0, &r, err, sizeof err);
     CHECK(st == VBI_OK, "simulate: %s", err);
@@ -51,11 +57,11 @@ static void parked_vehicle_settles(void)
     recorded *rec = calloc(1, sizeof *rec);
     vbi_model m;
     run_case(sets, rec, 0.05, &m);
-    double x[VBI_AXLES] = {41.5 - m.axle_spacing, 41.5};
+    double x[VBI_AXLES] = {41.5 - m.vehicle[0].length, 41.5};
     for (int n = 1; n <= m.modes; n++) {
         double q = 0.0;
         for (int i = 0; i < VBI_AXLES; i++)
-            q += 2.0 * m.wheel[m.lead_wheel[i]].static_load * sin(n * M_PI * x[i] / m.span) /
+            q += 2.0 * m.wheel[vbi_model_lead_axles(&m).wheel[i]].static_load * sin(n * M_PI * x[i] / m.span) /
                  (m.mass * m.span * m.omega[n - 1] * m.omega[n - 1]);
         CHECK(fabs(rec->last_q[n - 1] - q) <= 1e-6 * fabs(rec->last_q[0]) + 1e-7 * fabs(q),
               "parked: q_%d = %.10g, static modal solution %.10g", n, rec->last_q[n - 1], q);

@@ -17,6 +17,7 @@
 
 typedef struct both {
     vbi_history_writer *writer;
+    const vbi_model *m;
     int n, cols;
     double values[MAX_ROWS][MAX_COLS];
 } both;
@@ -40,8 +41,16 @@ static int write_and_keep(void *user, const vbi_sample *s, char *msg, size_t msg
     both *b = user;
     if (b->n < MAX_ROWS) {
         double *row = b->values[b->n++];
-        double fixed[] = {s->t, s->kin.x[0], s->kin.x[1], s->kin.v, s->kin.a, s->w_mid, s->u[0],
-                          s->u[1], s->u_body, s->theta, s->contact_force[0], s->contact_force[1]};
+        /* the paper's half car: wheels "rear" and "front", 20 m/s braking at
+         * 3 m/s^2 to a stop after 20/3 s (MODEL.md's motion, written out) */
+        const vbi_model_vehicle *car = &b->m->vehicle[0];
+        const vbi_wheel_state *rear = &s->wheels[0], *front = &s->wheels[1];
+        double t = s->t, t_stop = 20.0 / 3.0, tau = fmin(t, t_stop);
+        double x_front = 20.0 * tau - 1.5 * tau * tau;
+        double fixed[] = {t, x_front - 3.624, x_front, t < t_stop ? 20.0 - 3.0 * t : 0.0,
+                          t < t_stop ? -3.0 : 0.0, s->w_mid, rear->mass_displacement,
+                          front->mass_displacement, s->state[car->body], s->state[car->pitch],
+                          rear->contact_force, front->contact_force};
         int k = 0;
         for (int i = 0; i < 12; i++) row[k++] = fixed[i];
         for (int n = 0; n < s->modes; n++) row[k++] = s->q[n];
@@ -65,6 +74,9 @@ int main(void)
     char err[VBI_ERRMSG_SIZE];
     both *b = calloc(1, sizeof *b);
     CHECK(vbi_history_open(&b->writer, path, &m, err, sizeof err) == VBI_OK, "%s", err);
+    b->m = &m;
+    CHECK(m.n_wheels == 2 && strcmp(m.wheel[0].name, "rear") == 0 && strcmp(m.wheel[1].name, "front") == 0,
+          "the paper's half car: rear and front wheel");
     CHECK(access(path, F_OK) != 0 && count_partials(dir) == 1, "written under a .partial name");
     vbi_sampler s = {.t0 = 0.0, .step = c.output.step, .fn = write_and_keep, .user = b};
     vbi_run_result r;

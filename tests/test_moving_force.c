@@ -32,11 +32,11 @@ static int compare_sample(void *user, const vbi_sample *s, char *msg, size_t msg
     (void)msg; (void)msgsz;
     fryba_check *fc = user;
     const vbi_model *m = fc->m;
-    double delay = m->axle_spacing / fc->v; /* the rear force enters later */
+    double delay = m->vehicle[0].length / fc->v; /* the rear force enters later */
     double w = 0.0;
     for (int n = 1; n <= m->modes; n++) {
-        double q = fryba_mode(m, m->wheel[m->lead_wheel[VBI_FRONT]].static_load, fc->v, n, s->t) +
-                   fryba_mode(m, m->wheel[m->lead_wheel[VBI_REAR]].static_load, fc->v, n, s->t - delay);
+        double q = fryba_mode(m, m->wheel[vbi_model_lead_axles(m).wheel[VBI_FRONT]].static_load, fc->v, n, s->t) +
+                   fryba_mode(m, m->wheel[vbi_model_lead_axles(m).wheel[VBI_REAR]].static_load, fc->v, n, s->t - delay);
         w += q * sin(n * M_PI * 0.5);
     }
     fc->max_error = fmax(fc->max_error, fabs(s->w_mid - w));
@@ -92,7 +92,7 @@ static double fryba_daf(double alpha, double zeta)
     char err[VBI_ERRMSG_SIZE];
     vbi_status st = vbi_simulate_case(&c, &m, NULL, 0, &r, err, sizeof err);
     CHECK(st == VBI_OK, "simulate: %s", err);
-    double P = m.wheel[m.lead_wheel[VBI_REAR]].static_load + m.wheel[m.lead_wheel[VBI_FRONT]].static_load;
+    double P = m.wheel[vbi_model_lead_axles(&m).wheel[VBI_REAR]].static_load + m.wheel[vbi_model_lead_axles(&m).wheel[VBI_FRONT]].static_load;
     double L = c.bridge.span;
     double w_ref = P * L * L * L / (48.0 * c.bridge.EI);
     /* with the axles together, the static reference is the same number */
@@ -125,12 +125,12 @@ static void static_reference_two_axles(void)
     test_model(&m, &c);
     double L = m.span, best = 0.0;
     for (long k = 0; k <= 2000000; k++) {
-        double xf = (L + m.axle_spacing) * (double)k / 2000000.0, w = 0.0;
-        double x[2] = {xf - m.axle_spacing, xf};
+        double xf = (L + m.vehicle[0].length) * (double)k / 2000000.0, w = 0.0;
+        double x[2] = {xf - m.vehicle[0].length, xf};
         for (int i = 0; i < 2; i++) {
             if (x[i] <= 0.0 || x[i] >= L) continue;
             double xi = x[i] <= 0.5 * L ? x[i] : L - x[i];
-            w += m.wheel[m.lead_wheel[i]].static_load * xi * (3.0 * L * L - 4.0 * xi * xi) / (48.0 * m.EI);
+            w += m.wheel[vbi_model_lead_axles(&m).wheel[i]].static_load * xi * (3.0 * L * L - 4.0 * xi * xi) / (48.0 * m.EI);
         }
         best = fmax(best, w);
     }

@@ -15,6 +15,7 @@
 /* What a run leaves behind, sampled every `step`. */
 typedef struct trace {
     int n;
+    int body; /* the lead vehicle's body coordinate, or -1 */
     double t[MAX_ROWS], w_mid[MAX_ROWS], u_body[MAX_ROWS], P[MAX_ROWS];
     double P_last[MAX_ROWS]; /* the last wheel's (the lead's front) */
 } trace;
@@ -26,7 +27,7 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
     if (tr->n == MAX_ROWS) return 0;
     tr->t[tr->n] = s->t;
     tr->w_mid[tr->n] = s->w_mid;
-    tr->u_body[tr->n] = s->u_body;
+    tr->u_body[tr->n] = tr->body >= 0 ? s->state[tr->body] : 0.0;
     tr->P[tr->n] = s->wheels[0].contact_force;
     tr->P_last[tr->n] = s->wheels[s->n_wheels - 1].contact_force;
     tr->n++;
@@ -79,6 +80,7 @@ static void run(const char *const *sets, double step, trace *tr, vbi_run_result 
     load_sets(&c, sets);
     test_model(&m, &c);
     tr->n = 0;
+    tr->body = m.vehicle[0].body;
     vbi_sampler s = {.t0 = 0.0, .step = step, .fn = record, .user = tr};
     vbi_run_result own;
     if (vbi_simulate_case(&c, &m, &s, 1, r ? r : &own, err, sizeof err)) {

@@ -20,7 +20,8 @@
 #include "vbi/case.h"
 #include "vbi/road.h"
 
-/* The lead vehicle's (the first's) two axles, as history.csv names them; a
+/* The lead vehicle's (the first's) two axles, as history.csv, summary.json
+ * and the sweep's P_min columns name them (vbi_model_lead_axles); a
  * one-wheel vehicle's wheel is both. */
 enum { VBI_REAR = 0, VBI_FRONT = 1, VBI_AXLES = 2 };
 enum { VBI_HALF_CAR_DOFS = 4 };
@@ -121,10 +122,6 @@ typedef struct vbi_model {
     int n_shaped[VBI_LINK_SHAPES];                 /* the links by shape (VBI_LINK_*) */
     short shaped[VBI_LINK_SHAPES][VBI_MAX_LINKS];
     double dof_mass[VBI_MAX_DOFS];    /* mass, or pitch inertia */
-    int lead_wheel[VBI_AXLES];        /* the lead vehicle's rear and front wheel */
-
-    /* the lead vehicle's half-car parameters (figures and reports) */
-    double axle_spacing, front_start, v0, a, t_stop;
 
     vbi_road road;
     double t_end;
@@ -143,7 +140,24 @@ typedef struct vbi_model {
     double probe_x[VBI_MAX_PROBES];
 } vbi_model;
 
-/* Kinematics of the lead vehicle at time t. */
+/* The lead vehicle as the files name it: its rear and front wheel (the same
+ * wheel for a one-wheel vehicle) and its body bounce and pitch coordinates
+ * (state indices, -1 where it has none). The wheel array and the state
+ * vector are the one representation of every vehicle; history.csv,
+ * summary.json, the sweep's P_min_rear/P_min_front and vbi run's summary
+ * take the rear/front pair from here and nowhere else. */
+typedef struct vbi_lead_axles {
+    int wheel[VBI_AXLES];
+    int body, pitch;
+} vbi_lead_axles;
+
+vbi_lead_axles vbi_model_lead_axles(const vbi_model *m);
+
+/* Kinematics of the lead vehicle at time t, as history.csv's x_rear,
+ * x_front, v and a give them. Kept beside the wheel states because it takes
+ * the phase by time (at a stop, the parked phase that begins there, with
+ * v = a = 0), where a sample's vbi_wheel_state takes the integrated
+ * segment's (still braking at its end). */
 typedef struct vbi_kinematics {
     double x[VBI_AXLES]; /* rear and front wheel positions (equal for one wheel) */
     double v, a;         /* speed and acceleration along its direction (0 once stopped) */

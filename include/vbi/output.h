@@ -12,7 +12,10 @@
 
 typedef struct vbi_history_writer vbi_history_writer;
 
-/* Opens path (as path.partial) and writes the header row for model m. */
+/* Opens path (as path.partial) and writes the header row for model m, which
+ * must outlive the writer: the lead vehicle's columns (x_rear ... P_front)
+ * come from every sample's wheels and state through m (vbi_model_lead_axles,
+ * vbi_model_kinematics). */
 vbi_status vbi_history_open(vbi_history_writer **w, const char *path, const vbi_model *m,
                             char *err, size_t errsz);
 

@@ -39,19 +39,13 @@ typedef struct vbi_frame_wheel {
 } vbi_frame_wheel;
 
 /* The state drawn in one frame: a copy of the sampler's vbi_sample that
- * outlives the callback. The fields up to q are the lead vehicle's, as in
- * vbi_sample; wheels and coords describe every vehicle. A sample without
- * wheels or state (one made up by a test) gives the lead vehicle's wheels
- * and coordinates from its lead fields, the other coordinates 0 and the
- * other wheels x = NAN (not drawn). */
+ * outlives the callback. wheels and coords describe every vehicle (the lead
+ * vehicle's rear and front wheel: vbi_model_lead_axles). A sample without
+ * wheels or state (one made up badly) gives wheels at x = NAN (not drawn)
+ * and coordinates 0. */
 typedef struct vbi_frame_state {
     double t;
-    vbi_kinematics kin;
     double w_mid;
-    double u[VBI_AXLES], u_body, theta;
-    double road[VBI_AXLES];
-    double contact_force[VBI_AXLES];
-    bool on_bridge[VBI_AXLES];
     int modes;
     const double *q;                /* modes values, owned by the track */
     int n_wheels;                   /* the model's, in its order */
@@ -84,7 +78,8 @@ const vbi_frame_state *vbi_render_track_still(const vbi_render_track *tr);
 
 /* Records one state as a frame (if it falls on the next frame time) and as a
  * curve point; what the samplers call, and what tests call with made-up
- * states. Returns non-zero (with msg) only when out of memory. */
+ * states (give them wheels and state, as the solver's samples have).
+ * Returns non-zero (with msg) only when out of memory. */
 int vbi_render_track_add(vbi_render_track *tr, const vbi_sample *s, char *msg, size_t msgsz);
 
 /* Checks, after the run, that every frame time was recorded. */

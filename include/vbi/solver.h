@@ -22,22 +22,16 @@
  * during the callback. */
 typedef struct vbi_sample {
     double t;
-    vbi_kinematics kin;         /* the lead vehicle's wheel positions, speed, acceleration */
     double w_mid;               /* mid-span deflection Y(L/2), m */
-    /* the lead vehicle, as history.csv names it (vbi/model.h) */
-    double u[VBI_AXLES];        /* displacement of the mass on the rear and front tyre */
-    double u_body, theta;       /* body bounce and pitch (0 where it has none) */
-    double road[VBI_AXLES];     /* road under the rear and front wheel, r_i = Y + z_road */
-    double contact_force[VBI_AXLES]; /* P_r, P_f, N */
-    bool on_bridge[VBI_AXLES];
-    /* every wheel of every vehicle */
+    /* every wheel of every vehicle, in the model's order (the lead
+     * vehicle's rear and front: vbi_model_lead_axles) */
     int n_wheels;
     const vbi_wheel_state *wheels;
     int modes;
     const double *q, *q_rate;   /* modal coordinates and their rates */
     int n_probes;
     const double *w_probe;      /* deflection at each probe point */
-    const double *state;        /* the whole state vector (vbi/model.h) */
+    const double *state;        /* the whole state vector (vbi/model.h): every vehicle coordinate */
 } vbi_sample;
 
 /* Called at t0, t0 + step, ... up to t_end, and at t_end itself. A non-zero
@@ -54,13 +48,12 @@ enum { VBI_DAF_REASON_SIZE = 128 };
 
 typedef struct vbi_run_result {
     double t_end;
-    double t_stop;             /* NAN if the vehicle does not stop within the run */
+    double t_stop;             /* the lead vehicle's; NAN if it does not stop within the run */
     double w_mid_max, t_at_max; /* located to solver accuracy between steps */
     double w_mid_min, t_at_min;
-    double contact_force_min[VBI_AXLES];   /* the lead vehicle's rear and front wheel */
-    double t_contact_force_min[VBI_AXLES];
     bool lift_off;             /* a contact force went negative */
-    int n_wheels;              /* every wheel of every vehicle: */
+    int n_wheels;              /* every wheel of every vehicle (the lead's rear and front:
+                                * vbi_model_lead_axles): */
     double wheel_force_min[VBI_MAX_WHEELS], t_wheel_force_min[VBI_MAX_WHEELS];
     double t_lift_off[VBI_MAX_WHEELS]; /* first step with a negative contact force; NAN if none */
     double w_static_max;       /* vbi_static_midspan_max */

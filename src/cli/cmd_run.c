@@ -19,7 +19,7 @@ static void print_summary(const vbi_case *c, const vbi_model *m, const vbi_run_r
                           const char *dir)
 {
     printf("%s: %s, %d mode%s, v0 = %g m/s, a = %g m/s^2\n", c->title, c->source, m->modes,
-           m->modes == 1 ? "" : "s", m->v0, m->a);
+           m->modes == 1 ? "" : "s", m->vehicle[0].phase[0].v0, m->vehicle[0].phase[0].a);
     printf("  natural frequencies:");
     for (int n = 0; n < m->modes && n < 5; n++) printf(" %.4g", m->omega[n] / (2.0 * M_PI));
     printf("%s Hz\n", m->modes > 5 ? " ..." : "");

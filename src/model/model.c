@@ -314,15 +314,6 @@ static vbi_status build_vehicles(vbi_model *m, const vbi_case *c, bool auto_end,
         wh->traction_sign = wh->carries_traction ? m->vehicle[wh->vehicle].direction : 0.0;
         wh->traction_slot = wh->axle >= 0 ? wh->axle : m->n_dofs;
     }
-    /* the lead vehicle's rear and front wheel: its first and last */
-    const vbi_model_vehicle *lead = &m->vehicle[0];
-    m->lead_wheel[VBI_REAR] = lead->first_wheel;
-    m->lead_wheel[VBI_FRONT] = lead->first_wheel + lead->n_wheels - 1;
-    m->axle_spacing = lead->length;
-    m->front_start = lead->direction * (lead->phase[0].x0);
-    m->v0 = lead->phase[0].v0;
-    m->a = lead->phase[0].a;
-    m->t_stop = lead->t_stop;
     return VBI_OK;
 }
 

@@ -33,17 +33,27 @@ void vbi_vehicle_motion_at(const vbi_model *m, int v, double t, double *x_front,
     *accel = p->a;
 }
 
+vbi_lead_axles vbi_model_lead_axles(const vbi_model *m)
+{
+    /* wheels are ordered rear to front within their vehicle */
+    const vbi_model_vehicle *lead = &m->vehicle[0];
+    return (vbi_lead_axles){.wheel = {lead->first_wheel, lead->first_wheel + lead->n_wheels - 1},
+                            .body = lead->body,
+                            .pitch = lead->pitch};
+}
+
 vbi_kinematics vbi_model_kinematics(const vbi_model *m, double t)
 {
     vbi_kinematics k;
     const vbi_model_vehicle *lead = &m->vehicle[0];
     const vbi_motion_phase *p = &lead->phase[vbi_motion_phase_at(lead, t)];
+    const vbi_lead_axles axles = vbi_model_lead_axles(m);
     double xi;
     vbi_motion_phase_state(p, t, &xi, &k.v);
     k.a = p->a;
     k.stopped = phase_stopped(p);
     for (int i = 0; i < VBI_AXLES; i++)
-        k.x[i] = lead->direction * (xi - m->wheel[m->lead_wheel[i]].offset);
+        k.x[i] = lead->direction * (xi - m->wheel[axles.wheel[i]].offset);
     return k;
 }
 

@@ -10,6 +10,8 @@
 
 struct vbi_history_writer {
     vbi_atomic_file file;
+    const vbi_model *m;   /* history.csv: the lead vehicle's motion */
+    vbi_lead_axles lead;  /* history.csv: its rear and front wheel, body and pitch */
     char buffer[1 << 16];
     size_t used;
 };
@@ -126,18 +128,37 @@ vbi_status vbi_history_open(vbi_history_writer **out, const char *path, const vb
         put_text(w, name, (size_t)len);
     }
     put_text(w, "\n", 1);
+    w->m = m;
+    w->lead = vbi_model_lead_axles(m);
     *out = w;
     return VBI_OK;
+}
+
+/* A coordinate of the state, 0 where the vehicle has none (-1). */
+static double coordinate(const vbi_sample *s, int index)
+{
+    return index >= 0 ? s->state[index] : 0.0;
 }
 
 int vbi_history_row(void *user, const vbi_sample *s, char *msg, size_t msgsz)
 {
     (void)msg; (void)msgsz;
     vbi_history_writer *w = user;
-    const double fixed[] = {s->t,          s->kin.x[VBI_REAR], s->kin.x[VBI_FRONT], s->kin.v,
-                            s->kin.a,      s->w_mid,           s->u[VBI_REAR],      s->u[VBI_FRONT],
-                            s->u_body,     s->theta,           s->contact_force[VBI_REAR],
-                            s->contact_force[VBI_FRONT]};
+    const vbi_kinematics kin = vbi_model_kinematics(w->m, s->t);
+    const vbi_wheel_state *rear = &s->wheels[w->lead.wheel[VBI_REAR]];
+    const vbi_wheel_state *front = &s->wheels[w->lead.wheel[VBI_FRONT]];
+    const double fixed[] = {s->t,
+                            kin.x[VBI_REAR],
+                            kin.x[VBI_FRONT],
+                            kin.v,
+                            kin.a,
+                            s->w_mid,
+                            rear->mass_displacement,
+                            front->mass_displacement,
+                            coordinate(s, w->lead.body),
+                            coordinate(s, w->lead.pitch),
+                            rear->contact_force,
+                            front->contact_force};
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) put_number(w, fixed[i], i == 0);
     for (int n = 0; n < s->modes; n++) put_number(w, s->q[n], false);
     for (int p = 0; p < s->n_probes; p++) put_number(w, s->w_probe[p], false);

@@ -87,13 +87,14 @@ static cJSON *build_summary(const vbi_case *c, const vbi_model *m, const vbi_run
     cJSON_AddItemToObject(root, "daf", number_or_null(r->daf));
     /* only where the DAF is null for a reason: other runs' files keep their keys */
     if (r->daf_na_reason[0]) cJSON_AddStringToObject(root, "daf_na_reason", r->daf_na_reason);
+    /* the lead vehicle's axles, under their contract names */
+    const int rear = vbi_model_lead_axles(m).wheel[VBI_REAR];
+    const int front = vbi_model_lead_axles(m).wheel[VBI_FRONT];
     cJSON_AddItemToObject(root, "static_axle_load",
-                          axle_pair(m->wheel[m->lead_wheel[VBI_REAR]].static_load,
-                                    m->wheel[m->lead_wheel[VBI_FRONT]].static_load));
-    cJSON_AddItemToObject(root, "P_min",
-                          axle_pair(r->contact_force_min[VBI_REAR], r->contact_force_min[VBI_FRONT]));
-    cJSON_AddItemToObject(root, "t_at_P_min", axle_pair(r->t_contact_force_min[VBI_REAR],
-                                                        r->t_contact_force_min[VBI_FRONT]));
+                          axle_pair(m->wheel[rear].static_load, m->wheel[front].static_load));
+    cJSON_AddItemToObject(root, "P_min", axle_pair(r->wheel_force_min[rear], r->wheel_force_min[front]));
+    cJSON_AddItemToObject(root, "t_at_P_min",
+                          axle_pair(r->t_wheel_force_min[rear], r->t_wheel_force_min[front]));
     cJSON_AddBoolToObject(root, "lift_off", r->lift_off);
     cJSON_AddItemToObject(root, "events", cJSON_CreateDoubleArray(m->event_time, m->n_events));
     cJSON_AddItemToObject(root, "vehicles", vehicles_json(m));

@@ -182,16 +182,19 @@ static void draw_readouts(vbi_renderer *r, const vbi_frame_state *f)
     float k = (float)r->k;
     char buf[512], forces[96];
     /* the lead vehicle's wheels: a one-wheel vehicle's wheel is both */
-    if (r->model.lead_wheel[VBI_REAR] == r->model.lead_wheel[VBI_FRONT])
-        snprintf(forces, sizeof forces, "P = %.1f kN", f->contact_force[VBI_FRONT] / 1000);
+    const vbi_lead_axles lead = vbi_model_lead_axles(&r->model);
+    const vbi_kinematics kin = vbi_model_kinematics(&r->model, f->t);
+    double P_rear = f->wheels[lead.wheel[VBI_REAR]].contact_force;
+    double P_front = f->wheels[lead.wheel[VBI_FRONT]].contact_force;
+    if (lead.wheel[VBI_REAR] == lead.wheel[VBI_FRONT])
+        snprintf(forces, sizeof forces, "P = %.1f kN", P_front / 1000);
     else
-        snprintf(forces, sizeof forces, "P_r = %.1f kN     P_f = %.1f kN",
-                 f->contact_force[VBI_REAR] / 1000, f->contact_force[VBI_FRONT] / 1000);
+        snprintf(forces, sizeof forces, "P_r = %.1f kN     P_f = %.1f kN", P_rear / 1000, P_front / 1000);
     snprintf(buf, sizeof buf,
              "t = %.3f s     v = %.2f m/s     a = %.2f m/s\xc2\xb2     x_f = %.2f m     w_mid = %.2f mm"
              "     %s%s",
-             f->t, f->kin.v, f->kin.a, f->kin.x[VBI_FRONT], 1000 * f->w_mid, forces,
-             f->kin.stopped ? "     stopped" : "");
+             f->t, kin.v, kin.a, kin.x[VBI_FRONT], 1000 * f->w_mid, forces,
+             kin.stopped ? "     stopped" : "");
     text_draw(ta, cv, TEXT_NORMAL, 24 * k, 58 * k, buf, INK, 0);
 }
 
@@ -206,9 +209,9 @@ scene_view renderer_detail_view(const vbi_renderer *r, const vbi_frame_state *f,
 {
     plot_rect b = r->detail_box;
     const vbi_model *m = &r->model;
-    double xc = f->wheels ? vehicle_centre_x(m, 0, f) : f->kin.x[VBI_REAR] + m->vehicle[0].cg_to_rear;
+    double xc = vehicle_centre_x(m, 0, f);
     /* a one-wheel vehicle gets the room of the paper's half car */
-    double width_m = fmax(m->axle_spacing, CLOSEUP_MIN_LENGTH) + 8.0;
+    double width_m = fmax(m->vehicle[0].length, CLOSEUP_MIN_LENGTH) + 8.0;
     scene_view v = r->main_view;
     v.s = (float)(b.w / width_m);
     v.x0 = xc;

@@ -13,20 +13,11 @@
 /* doubles' worth of one vbi_frame_wheel */
 #define WHEEL_VALUES ((double)sizeof(vbi_frame_wheel) / sizeof(double))
 
-/* Where the lead vehicle's fields of a sample go in the state of every
- * wheel, for samples that carry no wheels or state. */
-typedef struct lead_map {
-    int wheel[VBI_AXLES]; /* rear and front wheel */
-    int mass[VBI_AXLES];  /* coordinate of the mass on each tyre, or -1 */
-    int body, pitch;      /* or -1 */
-} lead_map;
-
 struct vbi_render_track {
     double step, t_end, span;
     double exaggeration; /* as set: NAN for auto */
     long expected, n_frames;
     int modes, n_wheels, n_coords;
-    lead_map lead;
     vbi_frame_state *frames;
     double *q, *coords;          /* per frame: modes, n_coords */
     vbi_frame_wheel *wheels;     /* per frame: n_wheels */
@@ -80,12 +71,6 @@ vbi_status vbi_render_track_create(const vbi_model *m, const vbi_render_settings
     tr->modes = m->modes;
     tr->n_wheels = m->n_wheels;
     tr->n_coords = m->n_dofs;
-    for (int i = 0; i < VBI_AXLES; i++) {
-        tr->lead.wheel[i] = m->lead_wheel[i];
-        tr->lead.mass[i] = m->wheel[m->lead_wheel[i]].mass;
-    }
-    tr->lead.body = m->vehicle[0].body;
-    tr->lead.pitch = m->vehicle[0].pitch;
     tr->curve_step = m->t_end > 0 ? m->t_end / CURVE_POINTS : 1.0;
     tr->still_t = NAN;
     tr->frames = calloc((size_t)count, sizeof *tr->frames);
@@ -109,66 +94,30 @@ vbi_status vbi_render_track_create(const vbi_model *m, const vbi_render_settings
 static void note_peak(vbi_render_track *tr, const vbi_sample *s)
 {
     double p = fabs(s->w_mid);
-    if (s->wheels) {
-        for (int i = 0; i < s->n_wheels; i++)
-            if (fabs(s->wheels[i].road) > p) p = fabs(s->wheels[i].road);
-    } else {
-        for (int i = 0; i < VBI_AXLES; i++)
-            if (s->on_bridge[i] && fabs(s->road[i]) > p) p = fabs(s->road[i]);
-    }
+    for (int i = 0; s->wheels && i < s->n_wheels; i++)
+        if (fabs(s->wheels[i].road) > p) p = fabs(s->wheels[i].road);
     if (isfinite(p) && p > tr->peak) tr->peak = p;
-}
-
-/* The wheels and coordinates of a sample that has none: the lead vehicle's
- * from its fields (vbi/render.h). */
-static void lead_fallback(const vbi_render_track *tr, const vbi_sample *s, double *coords,
-                          vbi_frame_wheel *wheels)
-{
-    if (!s->state) {
-        for (int k = 0; k < tr->n_coords; k++) coords[k] = 0.0;
-        for (int i = 0; i < VBI_AXLES; i++)
-            if (tr->lead.mass[i] >= 0) coords[tr->lead.mass[i]] = s->u[i];
-        if (tr->lead.body >= 0) coords[tr->lead.body] = s->u_body;
-        if (tr->lead.pitch >= 0) coords[tr->lead.pitch] = s->theta;
-    }
-    if (!s->wheels) {
-        for (int w = 0; w < tr->n_wheels; w++) wheels[w] = (vbi_frame_wheel){.x = NAN};
-        for (int i = 0; i < VBI_AXLES; i++)
-            wheels[tr->lead.wheel[i]] = (vbi_frame_wheel){
-                .x = s->kin.x[i], .road = s->road[i], .mass_displacement = s->u[i],
-                .contact_force = s->contact_force[i], .on_bridge = s->on_bridge[i]};
-    }
 }
 
 static void copy_state(const vbi_render_track *tr, vbi_frame_state *f, double *q, double *coords,
                        vbi_frame_wheel *wheels, const vbi_sample *s)
 {
     int modes = tr->modes;
-    *f = (vbi_frame_state){.t = s->t, .kin = s->kin, .w_mid = s->w_mid, .u_body = s->u_body,
-                           .theta = s->theta, .modes = modes, .q = q, .n_wheels = tr->n_wheels,
-                           .wheels = wheels, .n_coords = tr->n_coords, .coords = coords};
-    for (int i = 0; i < VBI_AXLES; i++) {
-        f->u[i] = s->u[i];
-        f->road[i] = s->road[i];
-        f->contact_force[i] = s->contact_force[i];
-        f->on_bridge[i] = s->on_bridge[i];
-    }
+    *f = (vbi_frame_state){.t = s->t, .w_mid = s->w_mid, .modes = modes, .q = q,
+                           .n_wheels = tr->n_wheels, .wheels = wheels, .n_coords = tr->n_coords,
+                           .coords = coords};
     int n = s->modes < modes ? s->modes : modes;
     for (int k = 0; k < n; k++) q[k] = s->q[k];
-    lead_fallback(tr, s, coords, wheels);
-    if (s->state)
-        for (int k = 0; k < tr->n_coords; k++) coords[k] = s->state[k];
-    if (s->wheels) {
-        int nw = s->n_wheels < tr->n_wheels ? s->n_wheels : tr->n_wheels;
-        for (int w = 0; w < nw; w++) {
-            const vbi_wheel_state *ws = &s->wheels[w];
-            wheels[w] = (vbi_frame_wheel){.x = ws->x, .road = ws->road,
-                                          .mass_displacement = ws->mass_displacement,
-                                          .contact_force = ws->contact_force,
-                                          .on_bridge = ws->on_bridge};
-        }
-        for (int w = nw; w < tr->n_wheels; w++) wheels[w] = (vbi_frame_wheel){.x = NAN};
+    for (int k = 0; k < tr->n_coords; k++) coords[k] = s->state ? s->state[k] : 0.0;
+    int nw = s->wheels ? (s->n_wheels < tr->n_wheels ? s->n_wheels : tr->n_wheels) : 0;
+    for (int w = 0; w < nw; w++) {
+        const vbi_wheel_state *ws = &s->wheels[w];
+        wheels[w] = (vbi_frame_wheel){.x = ws->x, .road = ws->road,
+                                      .mass_displacement = ws->mass_displacement,
+                                      .contact_force = ws->contact_force,
+                                      .on_bridge = ws->on_bridge};
     }
+    for (int w = nw; w < tr->n_wheels; w++) wheels[w] = (vbi_frame_wheel){.x = NAN};
 }
 
 static int add_frame(vbi_render_track *tr, const vbi_sample *s)

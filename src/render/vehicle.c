@@ -204,13 +204,9 @@ static void draw_marks(const drawing *d, const body_frame *b, double h, const ch
         text_draw(d->ta, d->cv, TEXT_SMALL, sx, sy - 5, d->veh->name, MUTED, 0.5f);
         sy -= 14;
     }
-    bool stopped = d->f->kin.stopped;
-    if (d->index > 0) {
-        double x, speed, accel;
-        vbi_vehicle_motion_at(d->m, d->index, d->f->t, &x, &speed, &accel);
-        stopped = speed == 0.0 && accel == 0.0;
-    }
-    if (stopped) text_draw(d->ta, d->cv, TEXT_NORMAL, sx, sy - 8, "stopped", FORCE, 0.5f);
+    double x, speed, accel;
+    vbi_vehicle_motion_at(d->m, d->index, d->f->t, &x, &speed, &accel);
+    if (speed == 0.0 && accel == 0.0) text_draw(d->ta, d->cv, TEXT_NORMAL, sx, sy - 8, "stopped", FORCE, 0.5f);
 }
 
 /* The contact-force arrow of wheel w below the deck, y0 at its top: down for

@@ -239,8 +239,12 @@ static void summary_table(FILE *f, const vbi_study *s)
         char label[160], err[VBI_ERRMSG_SIZE];
         report_run_label(s, r, label, sizeof label);
         vbi_model m;
-        double xf = NAN;
-        if (!vbi_model_init(&m, &r->c, err, sizeof err)) xf = vbi_model_kinematics(&m, x->t_at_max).x[VBI_FRONT];
+        double xf = NAN, p_min[VBI_AXLES] = {NAN, NAN};
+        if (!vbi_model_init(&m, &r->c, err, sizeof err)) {
+            xf = vbi_model_kinematics(&m, x->t_at_max).x[VBI_FRONT];
+            const vbi_lead_axles lead = vbi_model_lead_axles(&m);
+            for (int k = 0; k < VBI_AXLES; k++) p_min[k] = x->wheel_force_min[lead.wheel[k]];
+        }
         vbi_model_free(&m);
         fputs("<tr><td class=\"run\">", f);
         esc(f, label);
@@ -257,9 +261,9 @@ static void summary_table(FILE *f, const vbi_study *s)
         fputs("</td><td class=\"n\">", f);
         if (axles && r->n_wheels > 0) fputs("&mdash;</td><td class=\"n\">&mdash;</td><td class=\"n\">", f);
         else if (axles) {
-            num(f, "%.2f", 1e-3 * x->contact_force_min[VBI_REAR]);
+            num(f, "%.2f", 1e-3 * p_min[VBI_REAR]);
             fputs("</td><td class=\"n\">", f);
-            num(f, "%.2f", 1e-3 * x->contact_force_min[VBI_FRONT]);
+            num(f, "%.2f", 1e-3 * p_min[VBI_FRONT]);
             fputs("</td><td class=\"n\">", f);
         }
         if (isfinite(x->t_stop)) num(f, "%.3f", x->t_stop);

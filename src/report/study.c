@@ -214,6 +214,8 @@ bool vbi_study_run_per_wheel(const vbi_case *c)
 typedef struct recorder {
     vbi_study_run *run;
     long cap;
+    const vbi_model *m;   /* the lead vehicle's motion and axles */
+    vbi_lead_axles lead;
 } recorder;
 
 static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
@@ -226,12 +228,13 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
         return 1;
     }
     long i = r->n++;
+    const vbi_kinematics kin = vbi_model_kinematics(rec->m, s->t);
     r->t[i] = s->t;
-    r->x_front[i] = s->kin.x[VBI_FRONT];
-    r->v[i] = s->kin.v;
+    r->x_front[i] = kin.x[VBI_FRONT];
+    r->v[i] = kin.v;
     r->w_mid[i] = s->w_mid;
-    r->p_rear[i] = s->contact_force[VBI_REAR];
-    r->p_front[i] = s->contact_force[VBI_FRONT];
+    r->p_rear[i] = s->wheels[rec->lead.wheel[VBI_REAR]].contact_force;
+    r->p_front[i] = s->wheels[rec->lead.wheel[VBI_FRONT]].contact_force;
     for (int j = 0; j < r->n_wheels && j < s->n_wheels; j++) {
         r->wheel_x[i * r->n_wheels + j] = s->wheels[j].x;
         r->wheel_p[i * r->n_wheels + j] = s->wheels[j].contact_force;
@@ -252,7 +255,7 @@ static vbi_status simulate_run(vbi_study_run *r, char *err, size_t errsz)
 
 static vbi_status record_run(vbi_study_run *r, const vbi_model *m, char *err, size_t errsz)
 {
-    recorder rec = {r, (long)(m->t_end / r->c.output.step) + 8};
+    recorder rec = {r, (long)(m->t_end / r->c.output.step) + 8, m, vbi_model_lead_axles(m)};
     double **arrays[] = {&r->t, &r->x_front, &r->v, &r->w_mid, &r->p_rear, &r->p_front};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
         *arrays[i] = malloc((size_t)rec.cap * sizeof(double));

@@ -269,7 +269,7 @@ static vbi_status prepare(run_data *run, const vbi_model *m, vbi_method method,
 
     memset(result, 0, sizeof *result);
     result->t_end = m->t_end;
-    result->t_stop = m->t_stop <= m->t_end ? m->t_stop : NAN;
+    result->t_stop = m->vehicle[0].t_stop <= m->t_end ? m->vehicle[0].t_stop : NAN;
     result->n_wheels = m->n_wheels;
     for (int w = 0; w < m->n_wheels; w++) {
         result->wheel_force_min[w] = INFINITY;
@@ -324,10 +324,6 @@ vbi_status vbi_simulate(const vbi_model *m, const vbi_solver_settings *settings,
         result->t_at_max = run.peak.time;
         result->w_mid_min = run.trough.value;
         result->t_at_min = run.trough.time;
-        for (int i = 0; i < VBI_AXLES; i++) {
-            result->contact_force_min[i] = result->wheel_force_min[m->lead_wheel[i]];
-            result->t_contact_force_min[i] = result->t_wheel_force_min[m->lead_wheel[i]];
-        }
         for (int w = 0; w < m->n_wheels; w++) result->lift_off |= result->wheel_force_min[w] < 0.0;
         vbi_static_peak peak = vbi_static_midspan_peak(m);
         result->w_static_max = peak.w;

@@ -18,14 +18,6 @@ void run_midspan(const run_data *run, const double *y, double *w, double *w_rate
     *w_rate = sum_rate;
 }
 
-/* The lead vehicle's body bounce and pitch, 0 where it has none. */
-static void lead_body(const vbi_model *m, const double *y, double *u_body, double *theta)
-{
-    const vbi_model_vehicle *lead = &m->vehicle[0];
-    *u_body = lead->body >= 0 ? y[lead->body] : 0.0;
-    *theta = lead->pitch >= 0 ? y[lead->pitch] : 0.0;
-}
-
 static void fill_sample(run_data *run, double t, const double *y, vbi_sample *s)
 {
     const vbi_model *m = run->m;
@@ -34,16 +26,7 @@ static void fill_sample(run_data *run, double t, const double *y, vbi_sample *s)
     vbi_wheel_states(m, &run->seg, t, y, run->wheels);
     double w_rate;
     s->t = t;
-    s->kin = vbi_model_kinematics(m, t);
     run_midspan(run, y, &s->w_mid, &w_rate);
-    for (int i = 0; i < VBI_AXLES; i++) {
-        const vbi_wheel_state *ws = &run->wheels[m->lead_wheel[i]];
-        s->u[i] = ws->mass_displacement;
-        s->road[i] = ws->road;
-        s->contact_force[i] = ws->contact_force;
-        s->on_bridge[i] = ws->on_bridge;
-    }
-    lead_body(m, y, &s->u_body, &s->theta);
     s->n_wheels = m->n_wheels;
     s->wheels = run->wheels;
     s->modes = N;

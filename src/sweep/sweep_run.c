@@ -54,7 +54,9 @@ static void append_number(char *row, size_t *n, size_t sz, double v)
     else *n += (size_t)snprintf(row + *n, sz - *n, ",%.15g", v);
 }
 
-static double output_value(vbi_sweep_output o, const vbi_run_result *r)
+/* One output of a run; the lead's P_min columns through its rear and front
+ * wheel (vbi_model_lead_axles). */
+static double output_value(vbi_sweep_output o, const vbi_run_result *r, const vbi_lead_axles *lead)
 {
     switch (o) {
     case VBI_OUT_W_MID_MAX: return r->w_mid_max;
@@ -63,8 +65,8 @@ static double output_value(vbi_sweep_output o, const vbi_run_result *r)
     case VBI_OUT_T_AT_MIN: return r->t_at_min;
     case VBI_OUT_DAF: return r->daf;
     case VBI_OUT_W_STATIC_MAX: return r->w_static_max;
-    case VBI_OUT_P_MIN_REAR: return r->contact_force_min[VBI_REAR];
-    case VBI_OUT_P_MIN_FRONT: return r->contact_force_min[VBI_FRONT];
+    case VBI_OUT_P_MIN_REAR: return r->wheel_force_min[lead->wheel[VBI_REAR]];
+    case VBI_OUT_P_MIN_FRONT: return r->wheel_force_min[lead->wheel[VBI_FRONT]];
     case VBI_OUT_LIFT_OFF: return r->lift_off ? 1.0 : 0.0;
     case VBI_OUT_T_STOP: return r->t_stop;
     case VBI_OUT_T_END: return r->t_end;
@@ -79,8 +81,8 @@ static double output_value(vbi_sweep_output o, const vbi_run_result *r)
 }
 
 /* The row of one run: run, swept values, outputs (nan if it failed), status. */
-static void format_row(const vbi_sweep *s, long run, const vbi_run_result *r, vbi_status st,
-                       char *row, size_t sz)
+static void format_row(const vbi_sweep *s, long run, const vbi_run_result *r,
+                       const vbi_lead_axles *lead, vbi_status st, char *row, size_t sz)
 {
     long idx[VBI_SWEEP_MAX_AXES];
     vbi_sweep_run_indices(s, run, idx);
@@ -91,7 +93,7 @@ static void format_row(const vbi_sweep *s, long run, const vbi_run_result *r, vb
         n += (size_t)snprintf(row + n, sz - n, ",%s", value);
     }
     for (int i = 0; i < s->n_outputs; i++)
-        append_number(row, &n, sz, st == VBI_OK ? output_value(s->outputs[i], r) : NAN);
+        append_number(row, &n, sz, st == VBI_OK ? output_value(s->outputs[i], r, lead) : NAN);
     const char *status = st == VBI_OK ? "ok" : st == VBI_ERR_SOLVER ? "solver" : "input";
     snprintf(row + n, sz - n, ",%s\n", status);
 }
@@ -124,8 +126,10 @@ static vbi_status compute_run(pool *p, long run, vbi_road_cache *roads, char *ro
     } else if (st == VBI_OK) {
         st = vbi_simulate_case(&c, &m, NULL, 0, &r, err, errsz);
     }
+    /* the model's wheels, kept past the free (which releases only its road) */
+    const vbi_lead_axles lead = vbi_model_lead_axles(&m);
     vbi_model_free(&m);
-    format_row(p->s, run, &r, st, row, SWEEP_ROW_SIZE);
+    format_row(p->s, run, &r, &lead, st, row, SWEEP_ROW_SIZE);
     return VBI_OK;
 }
 

@@ -39,28 +39,38 @@ static double edge_row(const frame_px *f, int x, int y0)
     return -1;
 }
 
-/* A state: front axle at xf, modal coordinates q, everything else at rest. */
-static vbi_sample state(const vbi_model *m, double t, double xf, const double *q)
-{
+/* A state: front axle at xf, modal coordinates q, every mass resting on
+ * the deck under its wheel, the body midway; the sample points into it. */
+typedef struct made_state {
     vbi_sample s;
-    memset(&s, 0, sizeof s);
-    s.t = t;
-    s.kin.x[VBI_FRONT] = xf;
-    s.kin.x[VBI_REAR] = xf - m->axle_spacing;
-    s.kin.v = 20;
-    s.modes = m->modes;
-    s.q = q;
+    vbi_wheel_state wheels[VBI_MAX_WHEELS];
+    double coords[2 * VBI_MAX_DOFS];
+} made_state;
+
+static void state(made_state *ms, const vbi_model *m, double t, double xf, const double *q)
+{
+    memset(ms, 0, sizeof *ms);
+    vbi_sample *s = &ms->s;
+    const vbi_lead_axles lead = vbi_model_lead_axles(m);
+    s->t = t;
+    s->modes = m->modes;
+    s->q = q;
+    s->n_wheels = m->n_wheels;
+    s->wheels = ms->wheels;
+    s->state = ms->coords;
     double th = PI / 2;
-    for (int n = 0; n < m->modes; n++) s.w_mid += q[n] * sin((n + 1) * th);
+    for (int n = 0; n < m->modes; n++) s->w_mid += q[n] * sin((n + 1) * th);
     for (int i = 0; i < VBI_AXLES; i++) {
-        double x = s.kin.x[i];
-        s.on_bridge[i] = x >= 0 && x <= m->span;
-        for (int n = 0; n < m->modes && s.on_bridge[i]; n++) s.road[i] += q[n] * sin((n + 1) * PI * x / m->span);
-        s.contact_force[i] = m->wheel[m->lead_wheel[i]].static_load;
-        s.u[i] = s.road[i];
+        const vbi_wheel *wh = &m->wheel[lead.wheel[i]];
+        vbi_wheel_state *ws = &ms->wheels[lead.wheel[i]];
+        ws->x = xf - wh->offset;
+        ws->on_bridge = ws->x >= 0 && ws->x <= m->span;
+        for (int n = 0; n < m->modes && ws->on_bridge; n++) ws->road += q[n] * sin((n + 1) * PI * ws->x / m->span);
+        ws->contact_force = wh->static_load;
+        ws->mass_displacement = ws->road;
+        ms->coords[wh->mass] = ws->road;
     }
-    s.u_body = 0.5 * (s.road[0] + s.road[1]);
-    return s;
+    ms->coords[lead.body] = 0.5 * (ms->wheels[lead.wheel[VBI_REAR]].road + ms->wheels[lead.wheel[VBI_FRONT]].road);
 }
 
 int main(int argc, char **argv)
@@ -83,9 +93,13 @@ int main(int argc, char **argv)
 
     /* frame 0 flat; frame 1 deflected with the vehicle away from mid-span */
     double flat[3] = {0, 0, 0}, bent[3] = {0.03, 0.0, 0.004};
-    vbi_sample s0 = state(&m, 0.0, 20.0, flat), s1 = state(&m, 1.0 / 30.0, 22.5, bent);
-    CHECK(vbi_render_track_add(tr, &s0, err, sizeof err) == 0, "add");
-    CHECK(vbi_render_track_add(tr, &s1, err, sizeof err) == 0, "add");
+    made_state *s0 = malloc(sizeof *s0), *s1 = malloc(sizeof *s1);
+    state(s0, &m, 0.0, 20.0, flat);
+    state(s1, &m, 1.0 / 30.0, 22.5, bent);
+    CHECK(vbi_render_track_add(tr, &s0->s, err, sizeof err) == 0, "add");
+    CHECK(vbi_render_track_add(tr, &s1->s, err, sizeof err) == 0, "add");
+    free(s0);
+    free(s1);
     CHECK(vbi_render_track_frames(tr) == 2, "two frames recorded");
 
     vbi_renderer *r = NULL;
@@ -116,9 +130,10 @@ int main(int argc, char **argv)
     /* wheels: dark tyre pixels on the axle's row cluster around each axle's x */
     const vbi_frame_state *fs = vbi_render_track_frame(tr, 1);
     for (int i = 0; i < VBI_AXLES; i++) {
+        const vbi_frame_wheel *fw = &fs->wheels[vbi_model_lead_axles(&m).wheel[i]];
         double ax, ay;
-        vbi_renderer_deck_pixel(r, fs->kin.x[i], fs->road[i], e, &ax, &ay);
-        double scale = (ax - px) / (fs->kin.x[i] - m.span / 2); /* px per m */
+        vbi_renderer_deck_pixel(r, fw->x, fw->road, e, &ax, &ay);
+        double scale = (ax - px) / (fw->x - m.span / 2); /* px per m */
         int row = (int)floor(ay - scale * (0.55 + 0.42)); /* axle height of the drawing */
         int lo = -1, hi = -1;
         for (int x = (int)ax - 12; x <= (int)ax + 12; x++)

@@ -1,13 +1,34 @@
 /* Frames come from the solver's dense output at k * time_scale / fps, and
  * their number is floor(t_end * fps / time_scale) + 1, t = 0 included. A
- * frame holds every wheel and vehicle coordinate (the lead's also in its
- * own fields); a made-up sample without them gives the lead's from those
- * fields. The auto exaggeration counts the road under every wheel. */
+ * frame holds every wheel and vehicle coordinate, copied from the sample; a
+ * made-up sample short of wheels or state leaves the rest undrawn. The auto
+ * exaggeration counts the road under every wheel. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "render_test.h"
 #include "vbi/render.h"
+
+/* A sampler keeping the wheels and coordinates at time t. */
+typedef struct kept {
+    double t;
+    bool seen;
+    int n_wheels, n_coords;
+    vbi_wheel_state wheels[VBI_MAX_WHEELS];
+    double coords[VBI_MAX_DOFS];
+} kept;
+
+static int keep(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    (void)msg; (void)msgsz;
+    kept *k = user;
+    if (k->seen || fabs(s->t - k->t) > 1e-12) return 0;
+    k->seen = true;
+    memcpy(k->wheels, s->wheels, (size_t)s->n_wheels * sizeof *s->wheels);
+    memcpy(k->coords, s->state, (size_t)k->n_coords * sizeof *k->coords);
+    return 0;
+}
 
 static void run(double fps, double time_scale, const char *motion)
 {
@@ -21,82 +42,88 @@ static void run(double fps, double time_scale, const char *motion)
     CHECK(vbi_model_init(&m, &c, err, sizeof err) == VBI_OK, "%s", err);
     vbi_render_track *tr;
     CHECK(vbi_render_track_create(&m, &c.render, &tr, err, sizeof err) == VBI_OK, "%s", err);
-    vbi_sampler s[2];
-    vbi_render_track_samplers(tr, s);
-    vbi_run_result res;
-    CHECK(vbi_simulate_case(&c, &m, s, 2, &res, err, sizeof err) == VBI_OK, "%s", err);
-    CHECK(vbi_render_track_finish(tr, err, sizeof err) == VBI_OK, "%s", err);
+    double step = time_scale / fps;
     long want = (long)floor(m.t_end * fps / time_scale + 1e-9) + 1;
+    /* the middle frame's state, as the solver hands it to any sampler */
+    kept *k = calloc(1, sizeof *k);
+    k->t = (double)(want / 2) * step;
+    k->n_coords = m.n_dofs;
+    vbi_sampler s[3];
+    vbi_render_track_samplers(tr, s);
+    s[2] = (vbi_sampler){.t0 = 0.0, .step = step, .fn = keep, .user = k};
+    vbi_run_result res;
+    CHECK(vbi_simulate_case(&c, &m, s, 3, &res, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_render_track_finish(tr, err, sizeof err) == VBI_OK, "%s", err);
     CHECK(vbi_render_track_frames(tr) == want, "fps %g, scale %g, t_end %g: %ld frames, want %ld", fps,
           time_scale, m.t_end, vbi_render_track_frames(tr), want);
     CHECK(vbi_render_frame_count(m.t_end, fps, time_scale) == want, "vbi_render_frame_count");
-    double step = time_scale / fps;
     for (long i = 0; i < vbi_render_track_frames(tr); i++) {
         const vbi_frame_state *f = vbi_render_track_frame(tr, i);
         CHECK(fabs(f->t - (double)i * step) < 1e-9, "frame %ld at t = %.12g, want %.12g", i, f->t, i * step);
     }
     /* a frame between history rows: the state moves smoothly, and w_mid is Y(L/2) of q */
-    const vbi_frame_state *f = vbi_render_track_frame(tr, vbi_render_track_frames(tr) / 2);
+    const vbi_frame_state *f = vbi_render_track_frame(tr, want / 2);
     double y = 0;
     for (int n = 0; n < f->modes; n++) y += f->q[n] * sin((n + 1) * 3.14159265358979323846 / 2);
     CHECK(fabs(y - f->w_mid) < 1e-12, "w_mid %g against the modal sum %g", f->w_mid, y);
     CHECK(vbi_render_track_exaggeration(tr) >= 1, "an exaggeration factor");
-    /* every wheel and coordinate; the lead's agree with its own fields */
+    /* every wheel and coordinate, as the solver gave them */
     CHECK(f->n_wheels == m.n_wheels && f->n_coords == m.n_dofs, "%d wheels, %d coordinates",
           f->n_wheels, f->n_coords);
-    const vbi_model_vehicle *lead = &m.vehicle[0];
-    for (int i = 0; i < VBI_AXLES; i++) {
-        const vbi_frame_wheel *w = &f->wheels[m.lead_wheel[i]];
-        CHECK(fabs(w->x - f->kin.x[i]) < 1e-9 && w->road == f->road[i] &&
-                  w->contact_force == f->contact_force[i] && w->on_bridge == f->on_bridge[i] &&
-                  w->mass_displacement == f->u[i],
-              "lead wheel %d as in the lead's fields", i);
+    CHECK(k->seen, "the keeping sampler saw t = %g", k->t);
+    for (int w = 0; w < m.n_wheels && k->seen; w++) {
+        const vbi_frame_wheel *fw = &f->wheels[w];
+        const vbi_wheel_state *ws = &k->wheels[w];
+        CHECK(fw->x == ws->x && fw->road == ws->road && fw->contact_force == ws->contact_force &&
+                  fw->on_bridge == ws->on_bridge && fw->mass_displacement == ws->mass_displacement,
+              "wheel %d as the sample gave it", w);
     }
-    CHECK(f->coords[lead->body] == f->u_body && f->coords[lead->pitch] == f->theta,
-          "body and pitch coordinates");
+    for (int i = 0; i < m.n_dofs && k->seen; i++)
+        CHECK(f->coords[i] == k->coords[i], "coordinate %d: %g, sample %g", i, f->coords[i], k->coords[i]);
+    free(k);
     vbi_model_free(&m);
     vbi_render_track_free(tr);
 }
 
-/* Two vehicles, and a sample made up without wheels or state. */
+/* Two vehicles, and made-up samples: one with the lead's wheels only, one
+ * without state. */
 static void made_up_sample(void)
 {
     char err[VBI_ERRMSG_SIZE];
     vbi_case c;
     vbi_case_defaults(&c);
     CHECK(vbi_case_set(&c, "vehicle.convoy=2", err, sizeof err) == VBI_OK, "%s", err);
+    c.render.fps = 1.0;
     vbi_model m;
     CHECK(vbi_model_init(&m, &c, err, sizeof err) == VBI_OK, "%s", err);
     vbi_render_track *tr;
     CHECK(vbi_render_track_create(&m, &c.render, &tr, err, sizeof err) == VBI_OK, "%s", err);
-    vbi_sample s;
-    memset(&s, 0, sizeof s);
-    double q[3] = {0.01, 0, 0};
-    s.kin.x[VBI_FRONT] = 30;
-    s.kin.x[VBI_REAR] = 30 - m.axle_spacing;
-    s.modes = 3;
-    s.q = q;
-    s.u[0] = 1e-3;
-    s.u[1] = 2e-3;
-    s.u_body = 3e-3;
-    s.theta = 4e-4;
-    s.road[0] = 5e-3;
-    s.contact_force[1] = 1.5e5;
+    const vbi_model_vehicle *lead = &m.vehicle[0], *second = &m.vehicle[1];
+    CHECK(m.n_wheels == 4 && m.n_dofs == 8 && lead->first_wheel == 0 && lead->n_wheels == 2,
+          "a convoy of two: 4 wheels, 8 coordinates, the lead's first");
+    double q[3] = {0.01, 0, 0}, state[32] = {0};
+    vbi_wheel_state wheels[2] = {{.x = 30 - lead->length, .road = 5e-3, .mass_displacement = 1e-3},
+                                 {.x = 30, .on_bridge = true, .mass_displacement = 2e-3,
+                                  .contact_force = 1.5e5}};
+    state[lead->body] = 3e-3;
+    state[lead->pitch] = 4e-4;
+    vbi_sample s = {.t = 0.0, .modes = 3, .q = q, .n_wheels = 2, .wheels = wheels, .state = state};
     CHECK(vbi_render_track_add(tr, &s, err, sizeof err) == 0, "add");
     const vbi_frame_state *f = vbi_render_track_frame(tr, 0);
-    CHECK(f && f->n_wheels == 4 && f->n_coords == 8, "a convoy of two: 4 wheels, 8 coordinates");
+    CHECK(f && f->n_wheels == 4 && f->n_coords == 8, "the frame has the model's wheels and coordinates");
     if (f && f->n_wheels == 4) {
-        const vbi_model_vehicle *lead = &m.vehicle[0];
-        CHECK(f->wheels[m.lead_wheel[VBI_FRONT]].x == 30 && f->wheels[m.lead_wheel[VBI_REAR]].road == 5e-3 &&
-                  f->wheels[m.lead_wheel[VBI_FRONT]].contact_force == 1.5e5,
-              "the lead's wheels from its fields");
-        CHECK(f->coords[m.wheel[m.lead_wheel[VBI_FRONT]].mass] == 2e-3 && f->coords[lead->body] == 3e-3 &&
-                  f->coords[lead->pitch] == 4e-4,
-              "the lead's coordinates from its fields");
-        const vbi_model_vehicle *second = &m.vehicle[1];
-        CHECK(isnan(f->wheels[second->first_wheel].x) && f->coords[second->body] == 0,
-              "the other vehicle not drawn");
+        CHECK(f->wheels[1].x == 30 && f->wheels[0].road == 5e-3 && f->wheels[1].contact_force == 1.5e5 &&
+                  f->wheels[1].on_bridge && !f->wheels[0].on_bridge && f->wheels[0].mass_displacement == 1e-3,
+              "the lead's wheels as given");
+        CHECK(f->coords[lead->body] == 3e-3 && f->coords[lead->pitch] == 4e-4, "the lead's coordinates as given");
+        CHECK(isnan(f->wheels[second->first_wheel].x) && isnan(f->wheels[3].x) && f->coords[second->body] == 0,
+              "the other vehicle's wheels not given: not drawn");
     }
+    /* a second frame from a sample without wheels or state */
+    vbi_sample bare = {.t = 1.0, .modes = 3, .q = q};
+    CHECK(vbi_render_track_add(tr, &bare, err, sizeof err) == 0, "add");
+    f = vbi_render_track_frame(tr, 1);
+    CHECK(f && isnan(f->wheels[0].x) && f->coords[lead->body] == 0, "no wheels, no state: nothing drawn");
     vbi_model_free(&m);
     vbi_render_track_free(tr);
 }
