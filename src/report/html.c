@@ -9,6 +9,7 @@
 
 #include "report/report_internal.h"
 #include "common/decimal.h"
+#include "common/number_text.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/io.h"
 
@@ -78,9 +79,8 @@ static void png_img(FILE *f, const report_png *png, const vbi_figure_layout *l, 
 static void num(FILE *f, const char *fmt, double v)
 {
     char buf[64];
-    snprintf(buf, sizeof buf, fmt, v);
-    if (buf[0] == '-') fprintf(f, "\xe2\x88\x92%s", buf + 1);
-    else fputs(buf, f);
+    number_text_format(buf, sizeof buf, fmt, v);
+    fputs(buf, f);
 }
 
 /* ---- sections ------------------------------------------------------------ */
