@@ -49,7 +49,7 @@ fi
 # a FIFO at an output's old temporary name does not hang the run
 mkdir -p "$work/fifo"
 mkfifo "$work/fifo/history.csv.partial"
-timeout 60 "$vbi" run $good -o "$work/fifo" -q --set motion.t_end=0.5 2>"$work/err"
+timeout 20 "$vbi" run $good -o "$work/fifo" -q --set motion.t_end=0.5 2>"$work/err"
 rc=$?
 [ $rc -eq 0 ] && [ -f "$work/fifo/history.csv" ] && ok || bad "a FIFO at history.csv.partial: rc $rc $(cat "$work/err")"
 
@@ -59,6 +59,50 @@ printf '[motion]\nt_end = 0.3\n[sweep]\nmotion.v0 = 10, 12\n' >"$work/sw.ini"
 ln -s ../victim.txt "$work/sw/sweep.journal"
 "$vbi" sweep "$work/sw.ini" -o "$work/sw" -q >/dev/null 2>"$work/err"
 [ "$(cat "$work/victim.txt")" = "victim" ] && ok || bad "vbi sweep appended through a link at sweep.journal"
+
+# expect_run CODE NEEDLE... -- CMD ARGS: exit CODE within 60 s, every NEEDLE in stderr
+expect_run() {
+    local code=$1; shift
+    local needles=()
+    while [ "$1" != "--" ]; do needles+=("$1"); shift; done
+    shift
+    timeout 20 "$vbi" "$@" >"$work/stdout" 2>"$work/stderr"
+    local rc=$? good=1
+    [ $rc -eq "$code" ] || good=0
+    for n in "${needles[@]}"; do grep -qF -- "$n" "$work/stderr" || good=0; done
+    [ $good -eq 1 ] && ok || bad "vbi $* -> exit $rc: $(head -c 300 "$work/stderr") (wanted $code ${needles[*]})"
+}
+
+# ---- 2. NUL bytes never cut a value short ------------------------------------
+printf '[bridge]\nspan = 1\0000\n' >"$work/nul.ini"
+expect_run 1 "nul.ini:2" "NUL" -- run "$work/nul.ini" -o "$work/o2a" -q
+printf '[bridge]\nspan = 1\0000' >"$work/nul_last.ini"
+expect_run 1 "nul_last.ini:2" "NUL" -- run "$work/nul_last.ini" -o "$work/o2b" -q
+printf '[bridge]\nspan = 25\n[sweep]\nmotion.v0 = 10, 1\0002\n' >"$work/nul_sweep.ini"
+expect_run 1 "nul_sweep.ini:4" "NUL" -- sweep "$work/nul_sweep.ini" -o "$work/o2c" -q
+mkdir -p "$work/ref"
+printf '[motion]\nt_end = 0.3\n[report]\nreference = r.csv\n' >"$work/ref/c.ini"
+printf 't,theirs\n0,0\n0.1,1\0002e-3\n' >"$work/ref/r.csv"
+expect_run 1 "r.csv:3" "NUL" -- report "$work/ref/c.ini" -o "$work/o2d" -q
+# merge inputs: a shard's sweep.csv with a NUL in a row
+printf '[motion]\nt_end = 0.3\n[sweep]\nmotion.v0 = 10, 12, 14\n' >"$work/sw3.ini"
+"$vbi" sweep "$work/sw3.ini" -o "$work/sh0" --shard 0/2 -q >/dev/null 2>&1
+"$vbi" sweep "$work/sw3.ini" -o "$work/sh1" --shard 1/2 -q >/dev/null 2>&1
+cp -r "$work/sh1" "$work/sh1nul"
+printf '\0' | dd of="$work/sh1nul/sweep.csv" bs=1 seek=$(( $(head -1 "$work/sh1nul/sweep.csv" | wc -c) + 3 )) conv=notrunc 2>/dev/null
+expect_run 1 "sweep.csv:2" "NUL" -- sweep-merge "$work/sh0" "$work/sh1nul" -o "$work/o2e"
+expect_run 0 -- sweep-merge "$work/sh0" "$work/sh1" -o "$work/o2f"
+
+# ---- 3. a folder, FIFO or device where a file is meant -----------------------
+mkdir -p "$work/d.ini"
+expect_run 1 "d.ini" "folder" -- run "$work/d.ini" -o "$work/o3a" -q
+expect_run 1 "/dev/zero" "device" -- run /dev/zero -o "$work/o3b" -q
+mkfifo "$work/fifo.ini"
+expect_run 1 "fifo.ini" "FIFO" -- run "$work/fifo.ini" -o "$work/o3c" -q
+printf '[motion]\nt_end = 0.3\n[report]\nreference = /dev/zero\n' >"$work/ref/z.ini"
+expect_run 1 "/dev/zero" "device" -- report "$work/ref/z.ini" -o "$work/o3d" -q
+mkdir -p "$work/sh0dir"; cp -r "$work/sh0/." "$work/sh0dir/"; rm "$work/sh0dir/sweep.csv"; mkdir "$work/sh0dir/sweep.csv"
+expect_run 1 "sweep.csv" "folder" -- sweep-merge "$work/sh0dir" "$work/sh1" -o "$work/o3e"
 
 echo "hostile_files: $passes passed, $fails failed"
 [ $fails -eq 0 ]

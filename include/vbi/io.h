@@ -42,6 +42,29 @@ vbi_status vbi_append_open(const char *path, FILE **out, bool *existed, char *er
  * like this one's. A missing file is fine. */
 vbi_status vbi_remove_output(const char *path, char *err, size_t errsz);
 
+/* Opens path for reading if it is a regular file of at most max_bytes (0:
+ * any size). A folder, FIFO or device is refused (VBI_ERR_INPUT) instead of
+ * read as an empty file or waited on; what names it in messages ("case
+ * file"). Never blocks on opening. */
+vbi_status vbi_input_open(const char *path, const char *what, double max_bytes, FILE **out,
+                          char *err, size_t errsz);
+
+/* vbi_input_open, then the whole file checked for NUL bytes (refused with
+ * path:line) and rewound: for readers that take lines by length (getline). */
+vbi_status vbi_text_open(const char *path, const char *what, double max_bytes, FILE **out,
+                         char *err, size_t errsz);
+
+/* vbi_input_line's answers other than a length. */
+enum { VBI_LINE_TOO_LONG = -1, VBI_LINE_NUL = -2, VBI_LINE_ERROR = -3 };
+
+/* Reads one line (with its '\n' when it has one) into buf, NUL-terminated,
+ * and returns its length, 0 at the end of the file, or VBI_LINE_TOO_LONG
+ * (size - 1 bytes did not hold it), VBI_LINE_NUL (a NUL byte in it,
+ * a last line without a newline included) or VBI_LINE_ERROR (a read error,
+ * which is never taken for the end of the file). The whole line is
+ * consumed in every case. */
+long vbi_input_line(FILE *f, char *buf, size_t size);
+
 /* Creates a directory and its parents (as mkdir -p). */
 vbi_status vbi_make_dirs(const char *path, char *err, size_t errsz);
 

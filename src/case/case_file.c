@@ -10,8 +10,13 @@
 
 #include "case/case_keys.h"
 #include "vbi/case.h"
+#include "vbi/io.h"
 
 #define OFF(member) offsetof(vbi_case, member)
+
+/* A case file is a few kB of keys; 4 MiB holds any table a line can carry
+ * many times over and stops a runaway file before it is parsed. */
+#define CASE_MAX_BYTES (4.0 * 1024 * 1024)
 
 static const char *const method_names[] = {"erk", "bdf", NULL};
 static const char *const erk_table_names[] = {"auto", "dormand_prince", "zonneveld", NULL};
@@ -287,6 +292,8 @@ typedef struct parse_state {
     int line;          /* line the reader last returned */
     int section_line;  /* line of the last [section] header */
     bool line_too_long;
+    bool nul_byte;     /* a NUL byte on line `line` */
+    bool read_error;
     bool failed;
     bool seen[VBI_MAX_KEYS];
     int header_line[VBI_MAX_VEHICLES];             /* of [vehicle.NAME] in this file; 0: none yet */
@@ -318,9 +325,8 @@ static bool vehicle_header(const char *line, int lineno, char *name, size_t name
 static void register_vehicles(vbi_case *c, FILE *f)
 {
     char buf[INI_MAX_LINE], name[INI_MAX_LINE];
-    for (int line = 1; fgets(buf, sizeof buf, f); line++) {
-        size_t n = strlen(buf);
-        if (n == sizeof buf - 1 && buf[n - 1] != '\n' && !feof(f)) break; /* too long: fails */
+    /* a line too long, with a NUL byte or unreadable fails the parse that follows */
+    for (int line = 1; vbi_input_line(f, buf, sizeof buf) > 0; line++) {
         const char *text = buf + strspn(buf, " \t");
         if (vehicle_header(text, line, name, sizeof name) && case_vehicle_name_ok(name) &&
             case_vehicle_find(c, name) < 0)
@@ -362,15 +368,17 @@ static int vehicle_section(parse_state *ps, const char *name)
 static char *counting_reader(char *buf, int size, void *stream)
 {
     parse_state *ps = stream;
-    if (ps->line_too_long || ps->failed) return NULL;
-    char *r = fgets(buf, size, ps->file);
-    if (!r) return NULL;
+    if (ps->line_too_long || ps->nul_byte || ps->read_error || ps->failed) return NULL;
+    long got = vbi_input_line(ps->file, buf, (size_t)size);
+    if (got == 0) return NULL;
     ps->line++;
-    size_t n = strlen(buf);
-    if (n == (size_t)size - 1 && buf[n - 1] != '\n' && !feof(ps->file)) {
-        ps->line_too_long = true;
-        return NULL;
-    }
+    /* each ends the parse as the end of the file would, with its own message */
+    ps->line_too_long = got == VBI_LINE_TOO_LONG;
+    ps->nul_byte = got == VBI_LINE_NUL;
+    ps->read_error = got == VBI_LINE_ERROR;
+    if (got < 0) return NULL;
+    char *r = buf;
+    size_t n = (size_t)got;
     size_t blanks = 0;
     while (buf[blanks] == ' ' || buf[blanks] == '\t') blanks++;
     if (blanks) memmove(buf, buf + blanks, n - blanks + 1);
@@ -516,10 +524,9 @@ vbi_status vbi_case_load(vbi_case *c, const char *path, char *err, size_t errsz)
 vbi_status vbi_case_load_with(vbi_case *c, const char *path, vbi_case_section_fn extra,
                               void *user, char *err, size_t errsz)
 {
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "cannot open case file '%s': %s", path,
-                        strerror(errno));
+    FILE *f;
+    vbi_status opened = vbi_input_open(path, "case file", CASE_MAX_BYTES, &f, err, errsz);
+    if (opened) return opened;
     parse_state ps = {.c = c, .path = path, .file = f, .err = err, .errsz = errsz,
                       .extra = extra, .extra_user = user};
     snprintf(c->source, sizeof c->source, "%s", path);
@@ -531,6 +538,12 @@ vbi_status vbi_case_load_with(vbi_case *c, const char *path, vbi_case_section_fn
     if (ps.line_too_long)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: line longer than %d characters", path,
                         ps.line, INI_MAX_LINE - 2);
+    if (ps.nul_byte)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                        "%s:%d: a NUL byte in the line; a case file is text", path, ps.line);
+    if (ps.read_error)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "%s:%d: cannot read the case file", path,
+                        ps.line + 1);
     if (rc < 0)
         return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read case file '%s'", path);
     if (rc > 0)

@@ -130,8 +130,8 @@ static vbi_status read_file(FILE *f, vbi_image *img, png_errctx *e)
 vbi_status vbi_png_read(const char *path, vbi_image *img, char *err, size_t errsz)
 {
     memset(img, 0, sizeof *img);
-    FILE *f = fopen(path, "rb");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "%s: cannot open", path);
+    FILE *f; /* a FIFO or device is refused, not waited on */
+    if (vbi_input_open(path, "PNG file", 0, &f, err, errsz)) return VBI_ERR_IO;
     png_errctx e = {{0}, {0}};
     vbi_status st = read_file(f, img, &e);
     fclose(f);

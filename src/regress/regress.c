@@ -172,8 +172,9 @@ static bool baseline_unused(const char *b, const name_list *act)
 
 static vbi_status copy_file(const char *from, const char *to, char *err, size_t errsz)
 {
-    FILE *in = fopen(from, "rb");
-    if (!in) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s': %s", from, strerror(errno));
+    FILE *in;
+    if (vbi_input_open(from, "image", 0, &in, err, errsz))
+        return VBI_ERR_IO;
     vbi_atomic_file af;
     vbi_status st = vbi_atomic_open(&af, to, err, errsz);
     char buf[65536];

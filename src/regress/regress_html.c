@@ -81,8 +81,8 @@ static vbi_status put_img(FILE *f, const char *dir, const char *name, const char
     char path[1400];
     vbi_status st = vbi_join_path(path, sizeof path, dir, name, err, errsz);
     if (st) return st;
-    FILE *in = fopen(path, "rb");
-    if (!in) {
+    FILE *in;
+    if (vbi_input_open(path, "image", 0, &in, NULL, 0)) {
         fputs("<p class=\"msg\">cannot read ", f);
         regress_put_escaped(f, path);
         fputs("</p>", f);

@@ -21,6 +21,12 @@
 
 /* Longest line read, without its line break. */
 #define MAX_LINE 4096
+#define VBI_STR_(x) #x
+#define VBI_STR(x) VBI_STR_(x)
+
+/* REPORT_REFERENCE_MAX_ROWS rows of a few numbers each, with room for
+ * comments: a larger file is no reference history. */
+#define REFERENCE_MAX_BYTES (256.0 * 1024 * 1024)
 
 typedef struct reader {
     FILE *f;
@@ -34,12 +40,15 @@ typedef struct reader {
  * line too long (message written). */
 static int next_line(reader *rd, char *buf, size_t bufsz)
 {
-    if (!fgets(buf, (int)bufsz, rd->f)) return 0;
+    long got = vbi_input_line(rd->f, buf, bufsz);
+    if (got == 0) return 0;
     rd->line++;
-    size_t n = strlen(buf);
-    if (n == bufsz - 1 && buf[n - 1] != '\n' && !feof(rd->f)) {
-        vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: line longer than %d characters", rd->path, rd->line,
-                 MAX_LINE);
+    size_t n = (size_t)got;
+    if (got < 0) {
+        vbi_fail(rd->err, rd->errsz, got == VBI_LINE_ERROR ? VBI_ERR_IO : VBI_ERR_INPUT, "%s:%d: %s", rd->path,
+                 rd->line, got == VBI_LINE_NUL ? "a NUL byte in the line (a text CSV)"
+                           : got == VBI_LINE_ERROR ? "cannot read the line"
+                                                   : "line longer than " VBI_STR(MAX_LINE) " characters");
         return -1;
     }
     if (rd->line == 1 && strncmp(buf, "\xEF\xBB\xBF", 3) == 0) memmove(buf, buf + 3, n - 2);
@@ -216,8 +225,9 @@ static vbi_status read_all(reader *rd, vbi_reference *r)
 vbi_status report_reference_read(const char *path, vbi_reference **out, char *err, size_t errsz)
 {
     *out = NULL;
-    FILE *f = fopen(path, "r");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: cannot open the reference file: %s", path, strerror(errno));
+    FILE *f;
+    vbi_status opened = vbi_input_open(path, "report.reference file", REFERENCE_MAX_BYTES, &f, err, errsz);
+    if (opened) return opened;
     vbi_reference *r = calloc(1, sizeof *r);
     if (!r) { fclose(f); return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory"); }
     snprintf(r->path, sizeof r->path, "%s", path);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "report/report_internal.h"
+#include "vbi/io.h"
 
 #define MAX_THREADS 64
 
@@ -32,8 +33,8 @@ static void study_id(const char *path, char *id, size_t idsz)
  * the author's account of the case, shown in the report. */
 static char *opening_comment(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) return NULL;
+    FILE *f; /* the case file, which has been read and checked */
+    if (vbi_text_open(path, "case file", 0, &f, NULL, 0)) return NULL;
     char line[1024];
     size_t len = 0, cap = 0;
     char *text = NULL;

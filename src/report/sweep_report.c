@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cjson/cJSON.h>
 
@@ -48,8 +49,8 @@ static bool has_sweep_summary(const char *dir)
 {
     char path[VBI_PATH_SIZE + 64];
     snprintf(path, sizeof path, "%s/summary.json", dir);
-    FILE *f = fopen(path, "rb");
-    if (!f) return false;
+    FILE *f;
+    if (vbi_input_open(path, "summary.json", 0, &f, NULL, 0)) return false;
     enum { MAX_SUMMARY = 1 << 20 }; /* a sweep's summary is a few kB */
     char *text = malloc(MAX_SUMMARY + 1);
     size_t n = text ? fread(text, 1, MAX_SUMMARY + 1, f) : 0;
@@ -74,8 +75,8 @@ bool report_is_sweep_dir(const char *path)
 
 bool report_is_sweep_case(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) return false;
+    FILE *f; /* a folder, FIFO or device is no case file: the loader says so */
+    if (vbi_input_open(path, "case file", 0, &f, NULL, 0)) return false;
     char line[512];
     bool found = false;
     while (!found && fgets(line, sizeof line, f)) {
@@ -207,9 +208,12 @@ static void summarise_keys(report_sweep *s, key_values *kv)
 
 static vbi_status scan_csv(report_sweep *s, char *err, size_t errsz)
 {
-    FILE *f = fopen(s->csv, "rb");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: no sweep.csv (is the sweep complete? run vbi sweep "
-                            "again to finish it)", s->source);
+    if (access(s->csv, F_OK) != 0)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: no sweep.csv (is the sweep complete? run vbi sweep "
+                        "again to finish it)", s->source);
+    FILE *f;
+    vbi_status opened = vbi_text_open(s->csv, "sweep.csv", 0, &f, err, errsz);
+    if (opened) return opened;
     size_t cap = 0, lcap = 0;
     char *line = NULL;
     int cols[VBI_SWEEP_MAX_AXES], daf = -1, status = -1;
@@ -277,8 +281,8 @@ static void summary_title(report_sweep *s, const char *dir)
     snprintf(s->title, sizeof s->title, "%s", s->id);
     char path[VBI_PATH_SIZE + 64], line[1024];
     snprintf(path, sizeof path, "%s/summary.json", dir);
-    FILE *f = fopen(path, "r");
-    if (!f) return;
+    FILE *f;
+    if (vbi_text_open(path, "summary.json", 0, &f, NULL, 0)) return;
     while (fgets(line, sizeof line, f)) {
         const char *p = strstr(line, "\"title\":");
         if (!p || !(p = strchr(p + 8, '"'))) continue;

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "sweep/sweep_internal.h"
+#include "vbi/io.h"
 #include "common/decimal.h"
 
 typedef struct value_set {
@@ -169,8 +170,9 @@ vbi_status vbi_sweep_grid_load(vbi_sweep_grid *g, const char *csv_path, const ch
     g->worst_daf = NAN;
     g->worst_ix = g->worst_iy = -1;
     g->worst_run = -1;
-    FILE *f = fopen(csv_path, "rb");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", csv_path);
+    FILE *f;
+    vbi_status opened = vbi_text_open(csv_path, "sweep.csv", 0, &f, err, errsz);
+    if (opened) return opened;
     char *header = NULL;
     size_t cap = 0;
     value_set xs = {0}, ys = {0};

@@ -23,7 +23,9 @@ void sweep_meta_line(uint64_t hash, long runs, int shard_index, int shard_count,
 long sweep_shard_runs(long runs, int shard_index, int shard_count);
 
 /* Reads one line (with its '\n', if any) into *buf, growing it; returns its
- * length, 0 at the end of the file, -1 on an error. */
+ * length, 0 at the end of the file, -1 on an error, SWEEP_LINE_NUL for a
+ * line with a NUL byte (files opened with vbi_text_open have none). */
+#define SWEEP_LINE_NUL (-2L)
 long sweep_read_line(FILE *f, char **buf, size_t *cap);
 
 /* Field i (0-based) of a CSV line into out; false if the line is shorter. */

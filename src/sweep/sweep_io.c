@@ -38,6 +38,7 @@ long sweep_read_line(FILE *f, char **buf, size_t *cap)
 {
     ssize_t n = getline(buf, cap, f);
     if (n < 0) return ferror(f) ? -1 : 0;
+    if (strlen(*buf) != (size_t)n) return SWEEP_LINE_NUL; /* a NUL would cut the row short */
     return (long)n;
 }
 
@@ -194,13 +195,14 @@ vbi_status sweep_summary_write(const char *path, const sweep_summary *sm, const 
     return st;
 }
 
-static char *slurp(const char *path, char *err, size_t errsz)
+/* A sweep's summary is a few kB: 64 MiB is far beyond any. */
+#define SUMMARY_MAX_BYTES (64.0 * 1024 * 1024)
+
+static char *slurp(const char *path, vbi_status *st, char *err, size_t errsz)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", path);
-        return NULL;
-    }
+    FILE *f;
+    *st = vbi_text_open(path, "summary.json", SUMMARY_MAX_BYTES, &f, err, errsz);
+    if (*st) return NULL;
     char *text = NULL;
     size_t cap = 0, n = 0;
     for (;;) {
@@ -215,9 +217,11 @@ static char *slurp(const char *path, char *err, size_t errsz)
         n += got;
         if (got == 0) break;
     }
+    bool bad = ferror(f);
     fclose(f);
-    if (!text) {
-        vbi_fail(err, errsz, VBI_ERR_MEMORY, "cannot read '%s'", path);
+    if (!text || bad) {
+        *st = vbi_fail(err, errsz, text ? VBI_ERR_IO : VBI_ERR_MEMORY, "cannot read '%s'", path);
+        free(text);
         return NULL;
     }
     text[n] = '\0';
@@ -227,8 +231,9 @@ static char *slurp(const char *path, char *err, size_t errsz)
 vbi_status sweep_summary_read(const char *path, sweep_summary *sm, char *err, size_t errsz)
 {
     memset(sm, 0, sizeof *sm);
-    char *text = slurp(path, err, errsz);
-    if (!text) return VBI_ERR_IO;
+    vbi_status st;
+    char *text = slurp(path, &st, err, errsz);
+    if (!text) return st;
     cJSON *root = cJSON_Parse(text);
     free(text);
     const cJSON *hash = cJSON_GetObjectItemCaseSensitive(root, "sweep_hash");
@@ -239,7 +244,7 @@ vbi_status sweep_summary_read(const char *path, sweep_summary *sm, char *err, si
     const cJSON *complete = cJSON_GetObjectItemCaseSensitive(root, "complete");
     const cJSON *wall = cJSON_GetObjectItemCaseSensitive(root, "wall_time_s");
     const cJSON *computed = cJSON_GetObjectItemCaseSensitive(root, "computed");
-    vbi_status st = VBI_OK;
+    st = VBI_OK;
     if (!cJSON_IsString(hash) || !cJSON_IsNumber(runs) || !cJSON_IsNumber(index) ||
         !cJSON_IsNumber(count))
         st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s' is not the summary.json of a vbi sweep",
@@ -265,8 +270,9 @@ vbi_status sweep_summary_read(const char *path, sweep_summary *sm, char *err, si
 
 vbi_status sweep_publish(const char *journal, const char *path, char *err, size_t errsz)
 {
-    FILE *in = fopen(journal, "rb");
-    if (!in) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", journal);
+    FILE *in;
+    vbi_status opened = vbi_text_open(journal, "sweep journal", 0, &in, err, errsz);
+    if (opened) return opened;
     vbi_atomic_file af;
     vbi_status st = vbi_atomic_open(&af, path, err, errsz);
     char *line = NULL;

@@ -65,8 +65,7 @@ static vbi_status open_shards(shard_in *sh, int n, char *header, size_t hsz, cha
     for (int i = 0; i < n && st == VBI_OK; i++) {
         char path[1024];
         st = vbi_join_path(path, sizeof path, sh[i].dir, "sweep.csv", err, errsz);
-        if (st == VBI_OK && !(sh[i].f = fopen(path, "rb")))
-            st = vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", path);
+        if (st == VBI_OK) st = vbi_text_open(path, "shard's sweep.csv", 0, &sh[i].f, err, errsz);
         if (st == VBI_OK && sweep_read_line(sh[i].f, &line, &cap) <= 0)
             st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s' is empty", path);
         if (st == VBI_OK && i == 0) snprintf(header, hsz, "%s", line);

@@ -272,7 +272,11 @@ static vbi_status resume_journal(pool *p, FILE *f, const char *meta, const char 
         rows++;
         good_end = ftell(f);
     }
-    if (st == VBI_OK && n < 0)
+    if (st == VBI_OK && n == SWEEP_LINE_NUL)
+        st = vbi_fail(err, errsz, VBI_ERR_INPUT,
+                      "%s:%ld: a NUL byte in the line; the journal is damaged (delete it to start "
+                      "again)", p->journal_path, rows + 3);
+    else if (st == VBI_OK && n < 0)
         st = vbi_fail(err, errsz, VBI_ERR_IO, "error reading '%s'", p->journal_path);
     free(line);
     /* the descriptor, not the name: the file that was read is the one cut */
@@ -358,8 +362,9 @@ static vbi_status make_paths(paths *ps, const char *dir, bool hist, char *err, s
 static vbi_status stats_of_csv(const char *csv, const char *header, sweep_tracker *tr, char *err,
                                size_t errsz)
 {
-    FILE *f = fopen(csv, "rb");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot read '%s'", csv);
+    FILE *f;
+    vbi_status opened = vbi_text_open(csv, "sweep.csv", 0, &f, err, errsz);
+    if (opened) return opened;
     char *line = NULL;
     size_t cap = 0;
     long n = sweep_read_line(f, &line, &cap);
