@@ -16,6 +16,6 @@ add_custom_command(
 add_custom_target(vbi_report_assets DEPENDS ${VBI_REPORT_ASSETS_C})
 add_dependencies(vbi vbi_report_assets)
 
-target_sources(vbi PRIVATE study.c reference.c extra_figures.c claims.c anim.c html.c report.c sweep_report.c
-               ${VBI_REPORT_ASSETS_C})
+target_sources(vbi PRIVATE study.c reference.c extra_figures.c claims.c anim.c figure_file.c html.c report.c
+               sweep_report.c ${VBI_REPORT_ASSETS_C})
 target_link_libraries(vbi PUBLIC PkgConfig::WEBP)
