@@ -25,6 +25,10 @@ add_test(NAME report_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser.sh $<TARGET_FILE:vbi_cli> $<TARGET_FILE:report_check_png>
                  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME report_browser_reader
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_check.sh $<TARGET_FILE:vbi_cli> ${CMAKE_CURRENT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser_reader)
+set_tests_properties(report_browser_reader PROPERTIES SKIP_RETURN_CODE 77)
 add_executable(report_make_reference make_reference.c)
 add_test(NAME report_reference
          COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DMAKE_REF=$<TARGET_FILE:report_make_reference>
@@ -34,7 +38,7 @@ add_test(NAME report_extras
          COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DCHECK=$<TARGET_FILE:report_check_html>
                  -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/extras
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/extras.cmake)
-foreach(t claims figure reference_file bad_studies files browser reference extras)
+foreach(t claims figure reference_file bad_studies files browser browser_reader reference extras)
   set_tests_properties(report_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
                        ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
@@ -46,5 +50,6 @@ add_test(NAME report_sweep
          COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DCHECK=$<TARGET_FILE:report_check_html>
                  -DCHECK_SWEEP=$<TARGET_FILE:report_check_sweep> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
+# it compares two reports byte for byte: their date (the one clock-dependent field) is fixed
 set_tests_properties(report_sweep PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
-                     ENVIRONMENT "${VBI_GL_TEST_ENV}")
+                     ENVIRONMENT "${VBI_GL_TEST_ENV};SOURCE_DATE_EPOCH=1700000000")
