@@ -104,5 +104,13 @@ expect_run 1 "/dev/zero" "device" -- report "$work/ref/z.ini" -o "$work/o3d" -q
 mkdir -p "$work/sh0dir"; cp -r "$work/sh0/." "$work/sh0dir/"; rm "$work/sh0dir/sweep.csv"; mkdir "$work/sh0dir/sweep.csv"
 expect_run 1 "sweep.csv" "folder" -- sweep-merge "$work/sh0dir" "$work/sh1" -o "$work/o3e"
 
+# ---- 5. sweep-merge never writes over one of its inputs ----------------------
+cp "$work/sh0/sweep.csv" "$work/sh0.before"
+expect_run 1 "is one of the shards" -- sweep-merge "$work/sh0" "$work/sh1" -o "$work/sh0"
+expect_run 1 "is one of the shards" -- sweep-merge "$work/sh0" "$work/sh1" -o "$work/sh1/../sh0/."
+ln -s sh1 "$work/sh1link"
+expect_run 1 "is one of the shards" -- sweep-merge "$work/sh0" "$work/sh1" -o "$work/sh1link"
+cmp -s "$work/sh0/sweep.csv" "$work/sh0.before" && ok || bad "sweep-merge changed an input shard"
+
 echo "hostile_files: $passes passed, $fails failed"
 [ $fails -eq 0 ]

@@ -5,6 +5,7 @@
  * One line per shard is in memory at a time. */
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include "sweep/sweep_internal.h"
@@ -104,6 +105,23 @@ static vbi_status copy_rows(shard_in *sh, int n, long runs, FILE *out, sweep_tra
     return st;
 }
 
+/* The output folder must be none of the shards: compared by identity
+ * (device and inode), so "sh0/.", "../x/sh0" or a link to sh0 are caught. */
+static vbi_status out_not_an_input(const char *const *dirs, int n, const char *out_dir, char *err,
+                                   size_t errsz)
+{
+    struct stat out;
+    if (stat(out_dir, &out) != 0) return VBI_OK; /* made below: no shard can be it */
+    for (int i = 0; i < n; i++) {
+        struct stat in;
+        if (stat(dirs[i], &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                            "-o %s is one of the shards (%s): the merge would overwrite its input; "
+                            "give another folder", out_dir, dirs[i]);
+    }
+    return VBI_OK;
+}
+
 vbi_status vbi_sweep_merge(const char *const *dirs, int n, const char *out_dir,
                            vbi_sweep_stats *stats, char *err, size_t errsz)
 {
@@ -121,7 +139,8 @@ vbi_status sweep_merge_timed(const char *const *dirs, int n, const char *out_dir
     if (!sh) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
     char header[SWEEP_HEADER_SIZE] = "", csv[1024], summary[1024];
     sweep_tracker tr;
-    vbi_status st = check_shards(dirs, n, sh, err, errsz);
+    vbi_status st = out_not_an_input(dirs, n, out_dir, err, errsz);
+    if (st == VBI_OK) st = check_shards(dirs, n, sh, err, errsz);
     if (st == VBI_OK) st = open_shards(sh, n, header, sizeof header, err, errsz);
     if (st == VBI_OK && !sweep_tracker_init(&tr, header))
         st = vbi_fail(err, errsz, VBI_ERR_INPUT, "%s/sweep.csv has no daf or status column",
