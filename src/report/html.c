@@ -201,9 +201,9 @@ static void summary_table(FILE *f, const vbi_study *s)
         fputs("</td><td class=\"n\">", f);
         if (axles && r->per_wheel) fputs("&mdash;</td><td class=\"n\">&mdash;</td><td class=\"n\">", f);
         else if (axles) {
-            num(f, "%.2f", 1e-3 * x->contact_force_min[VBI_REAR]);
+            num(f, "%.2f", 1e-3 * x->wheel_force_min[r->lead_wheel[VBI_REAR]]);
             fputs("</td><td class=\"n\">", f);
-            num(f, "%.2f", 1e-3 * x->contact_force_min[VBI_FRONT]);
+            num(f, "%.2f", 1e-3 * x->wheel_force_min[r->lead_wheel[VBI_FRONT]]);
             fputs("</td><td class=\"n\">", f);
         }
         if (isfinite(x->t_stop)) num(f, "%.3f", x->t_stop);
