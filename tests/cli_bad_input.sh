@@ -58,6 +58,13 @@ expect 1 "output.probes" -- $good --set output.probes=0.5,,0.7
 expect 1 "output.step" "rows" -- $good --set output.step=1e-6 --set motion.t_end=1000
 expect 1 "physics.slope_traction" "true or false" -- $good --set physics.slope_traction=maybe
 expect 1 "unknown key" "no_such_key" -- $good --set bridge.no_such_key=1
+expect 1 "unknown key 'motion.vo'" "did you mean motion.v0?" -- $good --set motion.vo=10
+expect 1 "section.key=value" "did you mean motion.v0?" -- $good --set v0=10
+expect 1 "case.ini:3" "unknown key 'spn' in [bridge]" "did you mean bridge.span?" -- "$(case_file '[bridge]' 'EI = 1.72e11' 'spn = 100')"
+expect 1 "case.ini:2" "vehicle.x.body_mas" "did you mean body_mass?" -- "$(case_file '[vehicle.x]' 'body_mas = 30000')"
+# a key near nothing is not given a guess
+"$vbi" run $good --set bridge.no_such_key=1 -o "$work/guess" 2>"$work/stderr"
+if grep -q "did you mean" "$work/stderr"; then fails=$((fails + 1)); echo "FAIL: a guess for no_such_key: $(cat "$work/stderr")"; fi
 expect 1 "section.key=value" -- $good --set motion
 expect 1 "before the span" -- $good --set motion.front_start=-100 --set motion.v0=5 --set motion.a=-1
 expect 1 "beyond the span" -- $good --set motion.front_start=200

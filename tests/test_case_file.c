@@ -5,6 +5,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "case/case_keys.h"
 #include "test_util.h"
 
 static void write_file(const char *path, const char *text)
@@ -504,6 +505,50 @@ static void default_end_times(void)
     CHECK(m.n_events == 3, "front entry, rear entry, front exit: got %d", m.n_events);
 }
 
+/* A near-miss key gets the nearest key of the table after the message that
+ * was there before; a key near nothing gets none. */
+static void did_you_mean(void)
+{
+    static const struct { const char *section, *name, *want; bool per_vehicle; } cases[] = {
+        {"motion", "vo", "motion.v0", false},          /* a letter for a digit */
+        {"motion", "V0", "motion.v0", false},          /* the case */
+        {"bridge", "sapn", "bridge.span", false},      /* two letters swapped */
+        {"bridge", "v0", "motion.v0", false},          /* the right name in another section */
+        {"moton", "v0", "motion.v0", false},           /* a slip in the section */
+        {"", "v0", "motion.v0", false},                /* no section */
+        {"vehicle", "rear_tyre_stifness", "vehicle.rear_tyre_stiffness", false},
+        {"solver", "metod", "solver.method", false},
+        {"", "body_mas", "body_mass", true},           /* in a [vehicle.NAME] section */
+        {"motion", "x", NULL, false},                  /* one letter is no slip of "a" */
+        {"bridge", "no_such_key", NULL, false},
+        {"", "t_end", NULL, true},                     /* the run's, not a vehicle's */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char got[160] = "";
+        bool found = case_key_suggest(cases[i].section, cases[i].name, cases[i].per_vehicle, got, sizeof got);
+        if (cases[i].want)
+            CHECK(found && strcmp(got, cases[i].want) == 0, "%s.%s: suggested '%s', want %s", cases[i].section,
+                  cases[i].name, found ? got : "nothing", cases[i].want);
+        else
+            CHECK(!found, "%s.%s: suggested '%s', want nothing", cases[i].section, cases[i].name, got);
+    }
+    vbi_case c;
+    char err[VBI_ERRMSG_SIZE];
+    vbi_case_defaults(&c);
+    CHECK(vbi_case_set(&c, "motion.vo=10", err, sizeof err) == VBI_ERR_INPUT &&
+              strstr(err, "unknown key 'motion.vo' (see README.md, 'Case files'); did you mean motion.v0?"),
+          "--set motion.vo: %s", err);
+    CHECK(vbi_case_set(&c, "v0=10", err, sizeof err) == VBI_ERR_INPUT &&
+              strstr(err, "expected section.key=value") && strstr(err, "did you mean motion.v0?"),
+          "--set v0: %s", err);
+    const char *path = "/tmp/vbi_test_did_you_mean.ini";
+    write_file(path, "[bridge]\nspan = 100\nEl = 1.7e11\n");
+    CHECK(vbi_case_load(&c, path, err, sizeof err) == VBI_ERR_INPUT &&
+              strstr(err, ":3: unknown key 'El' in [bridge] (see README.md, 'Case files'); did you mean bridge.EI?"),
+          "case file: %s", err);
+    unlink(path);
+}
+
 int main(void)
 {
     paper_file_matches_defaults();
@@ -516,5 +561,6 @@ int main(void)
     named_vehicles();
     named_vehicle_errors();
     named_vehicle_before_its_section();
+    did_you_mean();
     return test_report("test_case_file");
 }

@@ -468,10 +468,12 @@ static int other_entry(parse_state *ps, const char *section, const char *name, c
                  "%s:%d: unknown section [%s]; sections are case, bridge, vehicle, vehicle.NAME, "
                  "motion, road, physics, solver, output, render, study, report, figure",
                  ps->path, ps->section_line, section);
-    else
+    else {
         vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
                  "%s: unknown key '%s' in [%s] (see README.md, 'Case files')", where, name,
                  section);
+        case_key_suggest_append(section, name, false, ps->err, ps->errsz);
+    }
     return VBI_ERR_INPUT;
 }
 
@@ -559,10 +561,15 @@ vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t e
 {
     const char *eq = strchr(assignment, '=');
     const char *dot = strchr(assignment, '.');
-    if (!eq || !dot || dot > eq)
-        return vbi_fail(err, errsz, VBI_ERR_INPUT,
-                        "--set '%s': expected section.key=value, e.g. motion.a=-6", assignment);
     char key[128], value[512], why[VBI_ERRMSG_SIZE];
+    if (!eq || !dot || dot > eq) {
+        vbi_fail(err, errsz, VBI_ERR_INPUT, "--set '%s': expected section.key=value, e.g. motion.a=-6",
+                 assignment);
+        /* "v0=20": the section left out */
+        if (eq && copy_trimmed(key, sizeof key, assignment, (size_t)(eq - assignment)) == 0)
+            case_key_suggest_append("", key, false, err, errsz);
+        return VBI_ERR_INPUT;
+    }
     if (copy_trimmed(key, sizeof key, assignment, (size_t)(eq - assignment)) != 0 ||
         copy_trimmed(value, sizeof value, eq + 1, strlen(eq + 1)) != 0)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "--set '%s': malformed or too long",

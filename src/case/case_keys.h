@@ -47,6 +47,16 @@ const key_def *case_key_table(int *count);
 /* Index of "section" + "name" in the table, or -1. */
 int case_key_find(const char *section, const char *name);
 
+/* The key nearest to section.name (case_suggest.c): a slip of a letter or
+ * two, a swapped pair, another case, or the right name in another section
+ * (section "" matches any). per_vehicle: only the keys a [vehicle.NAME]
+ * section takes, written without their section. False when none is near. */
+bool case_key_suggest(const char *section, const char *name, bool per_vehicle, char *out, size_t outsz);
+
+/* Appends "; did you mean KEY?" to the message msg when a key is near. */
+void case_key_suggest_append(const char *section, const char *name, bool per_vehicle, char *msg,
+                             size_t msgsz);
+
 /* ---- values as text (case_value.c) ------------------------------------ */
 
 /* Parses text into the key's field (for motion.points and output.probes,

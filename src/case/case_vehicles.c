@@ -28,6 +28,7 @@ int case_named_key_find(const char *name, char *why, size_t whysz)
                  "unknown key '%s'; a [vehicle.NAME] section takes the [vehicle] keys and "
                  "motion's v0, a, front_start, profile and points (see README.md, 'Case files')",
                  name);
+    if (idx < 0) case_key_suggest_append("", name, true, why, whysz);
     return -1;
 }
 
@@ -74,6 +75,7 @@ int case_key_ref(const vbi_case *c, const char *full, key_ref *ref, char *why, s
     char section[64];
     if (!dot || dot == full || (size_t)(dot - full) >= sizeof section) {
         snprintf(why, whysz, "unknown key '%s'; expected section.key, e.g. motion.a", full);
+        case_key_suggest_append("", full, false, why, whysz);
         return -1;
     }
     memcpy(section, full, (size_t)(dot - full));
@@ -83,8 +85,10 @@ int case_key_ref(const vbi_case *c, const char *full, key_ref *ref, char *why, s
     ref->name[0] = '\0';
     if (!dot2 || strcmp(section, "vehicle") != 0) {
         ref->idx = case_key_find(section, rest);
-        if (ref->idx < 0)
+        if (ref->idx < 0) {
             snprintf(why, whysz, "unknown key '%s' (see README.md, 'Case files')", full);
+            case_key_suggest_append(section, rest, false, why, whysz);
+        }
         return ref->idx < 0 ? -1 : 0;
     }
     /* vehicle.NAME.key */
