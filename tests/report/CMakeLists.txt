@@ -53,3 +53,10 @@ add_test(NAME report_sweep
 # it compares two reports byte for byte: their date (the one clock-dependent field) is fixed
 set_tests_properties(report_sweep PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
                      ENVIRONMENT "${VBI_GL_TEST_ENV};SOURCE_DATE_EPOCH=1700000000")
+
+# Study and sweep ids made unique by one rule, studies first.
+add_test(NAME report_unique_ids
+         COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unique_ids
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/unique_ids.cmake)
+set_tests_properties(report_unique_ids PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
+                     ENVIRONMENT "${VBI_GL_TEST_ENV}")
