@@ -74,6 +74,16 @@ static void build_series(const vbi_claim_point *pts, int n, bool hold_v0, double
     }
 }
 
+/* One series per held value, named by name_fmt ("v0 = %g m/s") of it. */
+static void build_group(const vbi_claim_point *pts, int n, const double *held, int n_held, bool hold_v0,
+                        point_filter keep, bool by_magnitude, const char *name_fmt, series *out)
+{
+    for (int i = 0; i < n_held; i++) {
+        build_series(pts, n, hold_v0, held[i], keep, by_magnitude, &out[i]);
+        snprintf(out[i].name, sizeof out[i].name, name_fmt, held[i]);
+    }
+}
+
 typedef enum trend { TREND_MONOTONE, TREND_NET, TREND_NONE } trend;
 
 /* MONOTONE: every step moves the peak in direction dir by more than the
@@ -230,22 +240,11 @@ void vbi_claims_judge(const vbi_claim_point *points, int n, vbi_claim out[VBI_CL
     state_claims(out);
     series low[COUNT(LOW_SPEEDS)], high[COUNT(HIGH_SPEEDS)], decel[COUNT(BRAKING_SPEEDS)],
         speed[COUNT(SPEED_ACCELERATIONS)];
-    for (int i = 0; i < COUNT(LOW_SPEEDS); i++) {
-        build_series(points, n, true, LOW_SPEEDS[i], paper_acceleration, false, &low[i]);
-        snprintf(low[i].name, sizeof low[i].name, "v0 = %g m/s", LOW_SPEEDS[i]);
-    }
-    for (int i = 0; i < COUNT(HIGH_SPEEDS); i++) {
-        build_series(points, n, true, HIGH_SPEEDS[i], paper_acceleration, false, &high[i]);
-        snprintf(high[i].name, sizeof high[i].name, "v0 = %g m/s", HIGH_SPEEDS[i]);
-    }
-    for (int i = 0; i < COUNT(SPEED_ACCELERATIONS); i++) {
-        build_series(points, n, false, SPEED_ACCELERATIONS[i], any_value, false, &speed[i]);
-        snprintf(speed[i].name, sizeof speed[i].name, "a = %g m/s²", SPEED_ACCELERATIONS[i]);
-    }
-    for (int i = 0; i < COUNT(BRAKING_SPEEDS); i++) {
-        build_series(points, n, true, BRAKING_SPEEDS[i], non_positive, true, &decel[i]);
-        snprintf(decel[i].name, sizeof decel[i].name, "v0 = %g m/s", BRAKING_SPEEDS[i]);
-    }
+    build_group(points, n, LOW_SPEEDS, COUNT(LOW_SPEEDS), true, paper_acceleration, false, "v0 = %g m/s", low);
+    build_group(points, n, HIGH_SPEEDS, COUNT(HIGH_SPEEDS), true, paper_acceleration, false, "v0 = %g m/s", high);
+    build_group(points, n, BRAKING_SPEEDS, COUNT(BRAKING_SPEEDS), true, non_positive, true, "v0 = %g m/s", decel);
+    build_group(points, n, SPEED_ACCELERATIONS, COUNT(SPEED_ACCELERATIONS), false, any_value, false,
+                "a = %g m/s²", speed);
     judge_trend(&out[0], low, COUNT(low), +1, "a", "m/s²");
     judge_c2(&out[1], high, COUNT(high), low, COUNT(low));
     judge_trend(&out[2], decel, COUNT(decel), -1, "|a|", "m/s²");
