@@ -319,19 +319,19 @@ static void draw_road_line(scene *sc, canvas *cv, const scene_view *v, const vbi
 }
 
 /* The road's surface seen a little from above: a light band from the near
- * lane's road line up to the far lane's (the same surface raised by
+ * lane's road line (the deck's top on a smooth road) up to the far lane's (the same surface raised by
  * v->lane), on which the far lane's vehicles stand. */
 static void draw_far_lane(scene *sc, canvas *cv, const scene_view *v, const vbi_frame_state *f, double e)
 {
     draw_road_line(sc, cv, v, f, e, FAR_LANE, 0.0f); /* fills sc->road_line only */
     int n = sc->road_n;
-    const float *p = sc->road_line;
-    for (int i = 0; i + 1 < n; i++) {
-        float q[8] = {p[2 * i], p[2 * i + 1], p[2 * i + 2], p[2 * i + 3],
-                      p[2 * i + 2], p[2 * i + 3] - v->lane, p[2 * i], p[2 * i + 1] - v->lane};
-        canvas_fill(cv, q, 4, LANE_FILL);
-    }
-    for (int i = 0; i < 2 * n; i += 2) sc->road_line[i + 1] -= v->lane;
+    /* the band as one stroke, clear of the deck's top edge by a pixel: far
+     * cheaper than a quad a segment, and the slopes are small. Drawn after
+     * the deck, in the same batch as what follows (one flush less costs
+     * llvmpipe more than the band itself). */
+    for (int i = 0; i < 2 * n; i += 2) sc->road_line[i + 1] -= 0.5f * (v->lane + 1);
+    canvas_stroke(cv, sc->road_line, n, v->lane - 1, LANE_FILL, false);
+    for (int i = 0; i < 2 * n; i += 2) sc->road_line[i + 1] -= 0.5f * (v->lane - 1);
     canvas_stroke(cv, sc->road_line, n, 1.0f, FAR_LANE, false);
 }
 
@@ -375,8 +375,8 @@ void scene_draw_moving(scene *sc, canvas *cv, const text_atlas *ta, const scene_
                        const vbi_frame_state *f, const vehicle_scales *k)
 {
     begin_clip(sc, cv, v);
-    if (two_lanes(sc->model)) draw_far_lane(sc, cv, v, f, k->e);
     draw_deck(sc, cv, v, f, k->e);
+    if (two_lanes(sc->model)) draw_far_lane(sc, cv, v, f, k->e);
     float width = v->detail ? 2.2f : 1.6f;
     if (sc->model->road.profile != VBI_ROAD_SMOOTH) draw_road_line(sc, cv, v, f, k->e, ROAD_LINE, width);
     vehicle_draw_all(cv, ta, v, sc->model, f, k);
