@@ -104,6 +104,13 @@ vbi_status vbi_figure_draw(vbi_figure_renderer *r, const vbi_figure *f, vbi_imag
 vbi_status vbi_figure_write_png(vbi_figure_renderer *r, const vbi_figure *f, const char *path,
                                 vbi_figure_layout *layout, char *err, size_t errsz);
 
+/* Draws f and writes it to path as SVG (vector, for papers): the same
+ * drawing as the PNG's, each line, shape and text of it one element in the
+ * image's pixel coordinates, shown at width x height. Written whole or not
+ * at all. */
+vbi_status vbi_figure_write_svg(vbi_figure_renderer *r, const vbi_figure *f, const char *path, char *err,
+                                size_t errsz);
+
 /* Frees r and its context (NULL is fine). */
 void vbi_figure_renderer_free(vbi_figure_renderer *r);
 

@@ -153,7 +153,7 @@ static void miter(const float n0[2], const float n1[2], float m[2])
     m[1] = my * scale;
 }
 
-void canvas_stroke(canvas *cv, const float *xy, int n, float width, rgba8 c, bool closed)
+static void stroke_pixels(canvas *cv, const float *xy, int n, float width, rgba8 c, bool closed)
 {
     if (n < 2) return;
     float hw = 0.5f * width, ext = hw + 1.0f;
@@ -177,13 +177,13 @@ void canvas_stroke(canvas *cv, const float *xy, int n, float width, rgba8 c, boo
     free(m);
 }
 
-void canvas_line(canvas *cv, float x0, float y0, float x1, float y1, float width, rgba8 c)
+static void line_pixels(canvas *cv, float x0, float y0, float x1, float y1, float width, rgba8 c)
 {
     float p[4] = {x0, y0, x1, y1};
     canvas_stroke(cv, p, 2, width, c, false);
 }
 
-void canvas_dashed(canvas *cv, float x0, float y0, float x1, float y1, float width, float dash,
+static void dashed_pixels(canvas *cv, float x0, float y0, float x1, float y1, float width, float dash,
                    float gap, rgba8 c)
 {
     float dx = x1 - x0, dy = y1 - y0, len = sqrtf(dx * dx + dy * dy);
@@ -216,7 +216,7 @@ static void dash_point(dash_run *run, float x, float y)
     run->n++;
 }
 
-void canvas_stroke_dashed(canvas *cv, const float *xy, int n, float width, rgba8 c,
+static void stroke_dashed_pixels(canvas *cv, const float *xy, int n, float width, rgba8 c,
                           const float *pattern, int n_pattern)
 {
     float period = 0;
@@ -251,7 +251,7 @@ void canvas_stroke_dashed(canvas *cv, const float *xy, int n, float width, rgba8
     free(run.xy);
 }
 
-void canvas_fill(canvas *cv, const float *xy, int n, rgba8 c)
+static void fill_pixels(canvas *cv, const float *xy, int n, rgba8 c)
 {
     if (n < 3) return;
     shape_vertex *v = list_push(cv, &cv->shapes, (size_t)(n - 2) * 3);
@@ -265,7 +265,7 @@ void canvas_fill(canvas *cv, const float *xy, int n, rgba8 c)
     canvas_stroke(cv, xy, n, 1.0f, c, true);
 }
 
-void canvas_rect(canvas *cv, float x, float y, float w, float h, rgba8 c)
+static void rect_pixels(canvas *cv, float x, float y, float w, float h, rgba8 c)
 {
     shape_vertex *v = list_push(cv, &cv->shapes, 6);
     if (!v) return;
@@ -295,7 +295,7 @@ static float *circle_points(float cx, float cy, float r, int n)
     return p;
 }
 
-void canvas_disc(canvas *cv, float cx, float cy, float r, rgba8 c)
+static void disc_pixels(canvas *cv, float cx, float cy, float r, rgba8 c)
 {
     int n = circle_segments(r);
     float *p = circle_points(cx, cy, r, n);
@@ -304,7 +304,7 @@ void canvas_disc(canvas *cv, float cx, float cy, float r, rgba8 c)
     free(p);
 }
 
-void canvas_circle(canvas *cv, float cx, float cy, float r, float width, rgba8 c)
+static void circle_pixels(canvas *cv, float cx, float cy, float r, float width, rgba8 c)
 {
     int n = circle_segments(r);
     float *p = circle_points(cx, cy, r, n);
@@ -322,4 +322,79 @@ void canvas_glyph(canvas *cv, const float pos[4][2], const float uv[4][2], rgba8
         int k = order[i];
         v[i] = (glyph_vertex){pos[k][0], pos[k][1], uv[k][0], uv[k][1], c};
     }
+}
+
+/* ---- the public calls: each recorded as one SVG element when the canvas has
+ * an svg stream, then drawn (the calls it makes in turn go unrecorded) ---- */
+
+void canvas_stroke(canvas *cv, const float *xy, int n, float width, rgba8 c, bool closed)
+{
+    if (n >= 2 && canvas_svg_records(cv)) canvas_svg_polyline(cv, xy, n, width, c, closed, NULL, 0);
+    cv->svg_depth++;
+    stroke_pixels(cv, xy, n, width, c, closed);
+    cv->svg_depth--;
+}
+
+void canvas_line(canvas *cv, float x0, float y0, float x1, float y1, float width, rgba8 c)
+{
+    float p[4] = {x0, y0, x1, y1};
+    if (canvas_svg_records(cv)) canvas_svg_polyline(cv, p, 2, width, c, false, NULL, 0);
+    cv->svg_depth++;
+    line_pixels(cv, x0, y0, x1, y1, width, c);
+    cv->svg_depth--;
+}
+
+void canvas_dashed(canvas *cv, float x0, float y0, float x1, float y1, float width, float dash,
+                   float gap, rgba8 c)
+{
+    float p[4] = {x0, y0, x1, y1}, pattern[2] = {dash, gap};
+    if (canvas_svg_records(cv)) canvas_svg_polyline(cv, p, 2, width, c, false, pattern, 2);
+    cv->svg_depth++;
+    dashed_pixels(cv, x0, y0, x1, y1, width, dash, gap, c);
+    cv->svg_depth--;
+}
+
+void canvas_stroke_dashed(canvas *cv, const float *xy, int n, float width, rgba8 c,
+                          const float *pattern, int n_pattern)
+{
+    float period = 0;
+    for (int i = 0; i < n_pattern; i++) period += pattern[i] > 0 ? pattern[i] : 0;
+    bool dashed = n_pattern >= 2 && n_pattern % 2 == 0 && period > 0;
+    if (n >= 2 && canvas_svg_records(cv))
+        canvas_svg_polyline(cv, xy, n, width, c, false, dashed ? pattern : NULL, dashed ? n_pattern : 0);
+    cv->svg_depth++;
+    stroke_dashed_pixels(cv, xy, n, width, c, pattern, n_pattern);
+    cv->svg_depth--;
+}
+
+void canvas_fill(canvas *cv, const float *xy, int n, rgba8 c)
+{
+    if (n >= 3 && canvas_svg_records(cv)) canvas_svg_polygon(cv, xy, n, c);
+    cv->svg_depth++;
+    fill_pixels(cv, xy, n, c);
+    cv->svg_depth--;
+}
+
+void canvas_rect(canvas *cv, float x, float y, float w, float h, rgba8 c)
+{
+    if (canvas_svg_records(cv)) canvas_svg_rect(cv, x, y, w, h, c);
+    cv->svg_depth++;
+    rect_pixels(cv, x, y, w, h, c);
+    cv->svg_depth--;
+}
+
+void canvas_disc(canvas *cv, float cx, float cy, float r, rgba8 c)
+{
+    if (canvas_svg_records(cv)) canvas_svg_circle(cv, cx, cy, r, 0, c, true);
+    cv->svg_depth++;
+    disc_pixels(cv, cx, cy, r, c);
+    cv->svg_depth--;
+}
+
+void canvas_circle(canvas *cv, float cx, float cy, float r, float width, rgba8 c)
+{
+    if (canvas_svg_records(cv)) canvas_svg_circle(cv, cx, cy, r, width, c, false);
+    cv->svg_depth++;
+    circle_pixels(cv, cx, cy, r, width, c);
+    cv->svg_depth--;
 }

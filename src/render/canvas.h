@@ -8,6 +8,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "render/gl_api.h"
 #include "vbi/status.h"
@@ -42,6 +43,11 @@ typedef struct canvas {
     int atlas_w, atlas_h;
     vertex_list shapes, glyphs;
     bool out_of_memory;
+    /* When not NULL, every drawing call is also written here as an SVG
+     * element (canvas_svg.c), so one plot description gives pixels and a
+     * vector figure alike; svg_depth keeps the calls a call makes unrecorded. */
+    FILE *svg;
+    int svg_depth;
 } canvas;
 
 vbi_status canvas_init(canvas *cv, const vbi_gl *gl, int width, int height, bool analytic,
@@ -72,6 +78,20 @@ void canvas_rect(canvas *cv, float x, float y, float w, float h, rgba8 c);
 /* A filled disc and a circle outline. */
 void canvas_disc(canvas *cv, float cx, float cy, float r, rgba8 c);
 void canvas_circle(canvas *cv, float cx, float cy, float r, float width, rgba8 c);
+
+/* SVG elements of the calls above, for a canvas with svg set (canvas_svg.c). */
+void canvas_svg_polyline(canvas *cv, const float *xy, int n, float width, rgba8 c, bool closed,
+                         const float *pattern, int n_pattern);
+void canvas_svg_polygon(canvas *cv, const float *xy, int n, rgba8 c);
+void canvas_svg_rect(canvas *cv, float x, float y, float w, float h, rgba8 c);
+void canvas_svg_circle(canvas *cv, float cx, float cy, float r, float width, rgba8 c, bool filled);
+/* Text with its baseline at (x, y), anchored at align (0 start, 0.5 middle,
+ * 1 end); up turns it 90 degrees anticlockwise about (x, y). */
+void canvas_svg_text(canvas *cv, float x, float y, float px, bool bold, float align, bool up,
+                     const char *utf8, rgba8 c);
+/* True when a call at this depth is to be recorded; each recorded or not,
+ * the caller brackets its own drawing with svg_depth++ / --. */
+bool canvas_svg_records(const canvas *cv);
 
 /* Appends one glyph quad (used by text.c): pixel rectangle and atlas texels. */
 void canvas_glyph(canvas *cv, const float pos[4][2], const float uv[4][2], rgba8 c);

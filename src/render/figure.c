@@ -11,6 +11,7 @@
 #include "render/text.h"
 #include "vbi/figure.h"
 #include "vbi/image.h"
+#include "vbi/io.h"
 
 struct vbi_figure_renderer {
     const gl_backend *backend;
@@ -312,4 +313,27 @@ vbi_status vbi_figure_write_png(vbi_figure_renderer *r, const vbi_figure *f, con
     st = vbi_png_write_rgba(path, img.rgba, img.width, img.height, false, err, errsz);
     vbi_image_free(&img);
     return st;
+}
+
+vbi_status vbi_figure_write_svg(vbi_figure_renderer *r, const vbi_figure *f, const char *path, char *err,
+                                size_t errsz)
+{
+    vbi_atomic_file af;
+    vbi_status st = vbi_atomic_open(&af, path, err, errsz);
+    if (st) return st;
+    int W = f->width * f->scale, H = f->height * f->scale;
+    fprintf(af.f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
+                  "font-family=\"DejaVu Sans, Verdana, sans-serif\">\n<rect width=\"%d\" height=\"%d\" fill=\"#ffffff\"/>\n",
+            f->width, f->height, W, H, W, H);
+    /* the same drawing as the PNG's, recorded call by call as it is drawn */
+    r->cv.svg = af.f;
+    r->cv.svg_depth = 0;
+    vbi_image img;
+    st = vbi_figure_draw(r, f, &img, NULL, err, errsz);
+    r->cv.svg = NULL;
+    if (!st) vbi_image_free(&img);
+    fputs("</svg>\n", af.f);
+    if (st) { vbi_atomic_abandon(&af); return st; }
+    return vbi_atomic_commit(&af, err, errsz);
 }

@@ -196,6 +196,9 @@ void text_draw(const text_atlas *ta, canvas *cv, int style, float x, float y, co
                rgba8 c, float align)
 {
     float w = align != 0 ? text_width(ta, style, utf8) : 0;
+    if (canvas_svg_records(cv))
+        canvas_svg_text(cv, floorf(x - w * align + 0.5f), floorf(y + 0.5f), (float)ta->styles[style].px,
+                        style == TEXT_TITLE, 0, false, utf8, c);
     layout(ta, cv, style, floorf(x - w * align + 0.5f), floorf(y + 0.5f), utf8, c, false);
 }
 
@@ -203,5 +206,8 @@ void text_draw_up(const text_atlas *ta, canvas *cv, int style, float x, float y,
                   rgba8 c)
 {
     float w = text_width(ta, style, utf8);
+    if (canvas_svg_records(cv))
+        canvas_svg_text(cv, floorf(x + 0.5f), floorf(y + 0.5f * w + 0.5f), (float)ta->styles[style].px,
+                        style == TEXT_TITLE, 0, true, utf8, c);
     layout(ta, cv, style, floorf(x + 0.5f), floorf(y + 0.5f * w + 0.5f), utf8, c, true);
 }

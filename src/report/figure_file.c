@@ -1,7 +1,9 @@
 /* A report figure's PNG: drawn into the build folder and read back once,
- * so that the HTML writer is handed its bytes and reads no files. */
+ * so that the HTML writer is handed its bytes and reads no files; and the
+ * same figure as SVG beside it, which the report links. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "report/report_internal.h"
 #include "vbi/io.h"
@@ -37,6 +39,12 @@ vbi_status report_png_draw(vbi_figure_renderer *fr, const vbi_figure *f, const c
     vbi_status st = vbi_join_path(path, sizeof path, build, file, err, errsz);
     if (!st) st = vbi_figure_write_png(fr, f, path, layout, err, errsz);
     if (!st) st = read_back(path, png, err, errsz);
+    /* beside it the same figure as SVG, linked from the report (file ends in .png) */
+    size_t n = strlen(path);
+    if (!st && n > 4 && n < sizeof path) {
+        memcpy(path + n - 4, ".svg", 4);
+        st = vbi_figure_write_svg(fr, f, path, err, errsz);
+    }
     return st;
 }
 

@@ -80,6 +80,20 @@ static void data_link(FILE *f, const char *file)
     fputs("</a>", f);
 }
 
+/* " Vector: figures/X.svg" for the figure whose PNG is figures/X.png (the
+ * SVG report_png_draw wrote beside it). */
+static void svg_link(FILE *f, const char *png_file)
+{
+    char svg[VBI_PATH_SIZE];
+    size_t n = strlen(png_file);
+    if (n < 4 || n >= sizeof svg || strcmp(png_file + n - 4, ".png") != 0) return;
+    memcpy(svg, png_file, n - 4);
+    memcpy(svg + n - 4, ".svg", 5);
+    fputs(" Vector figure (SVG): ", f);
+    data_link(f, svg);
+    fputc('.', f);
+}
+
 /* A number with a true minus sign, as the figures print them. */
 static void num(FILE *f, const char *fmt, double v)
 {
@@ -345,7 +359,9 @@ static void extra_figures(FILE *f, const report_doc *d, int i, report_extra_kind
         }
         fputs(". Samples in ", f);
         data_link(f, x->data_file);
-        fputs(".</figcaption></figure>\n", f);
+        fputc('.', f);
+        svg_link(f, x->file);
+        fputs("</figcaption></figure>\n", f);
     }
     if (wheels) wheel_table(f, s);
 }
@@ -387,7 +403,9 @@ static void study_caption(FILE *f, const report_doc *d, int i)
     esc(f, s->path);
     fputs("</code>; samples in ", f);
     data_link(f, d->figures[i].data_file);
-    fputs(".</figcaption>", f);
+    fputc('.', f);
+    svg_link(f, d->figures[i].file);
+    fputs("</figcaption>", f);
 }
 
 static void studies(FILE *f, const report_doc *d)
@@ -498,7 +516,9 @@ static void sweeps(FILE *f, const report_doc *d)
             esc(f, s->grid.key_x);
             fputs(" and ", f);
             esc(f, s->grid.key_y);
-            fputs(", one cell per run, in viridis; the ring marks the worst case.</figcaption></figure>\n", f);
+            fputs(", one cell per run, in viridis; the ring marks the worst case.", f);
+            svg_link(f, s->map_file);
+            fputs("</figcaption></figure>\n", f);
         }
         sweep_figure(f, s, &s->curve_png, &s->curve_layout, "daf-speed", "DAF against speed");
         fputs("<figcaption>DAF against ", f);
@@ -508,7 +528,9 @@ static void sweeps(FILE *f, const report_doc *d)
             esc(f, s->grid.key_y);
             if (s->curve_note[0]) { fputs(" (", f); esc(f, s->curve_note); fputs(")", f); }
         }
-        fputs(".</figcaption></figure>\n", f);
+        fputc('.', f);
+        svg_link(f, s->curve_file);
+        fputs("</figcaption></figure>\n", f);
         sweep_worst_table(f, s);
         fputs("</section>\n", f);
     }

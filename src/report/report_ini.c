@@ -78,7 +78,9 @@ vbi_status report_meta_read(const char *input, report_meta *m, char *err, size_t
     int rc = ini_parse_stream(reader, &s, on_entry, &s);
     fclose(f);
     if (s.failed) return VBI_ERR_INPUT;
-    if (s.too_long) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: line too long", path, s.line);
+    if (s.too_long)
+        return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: line longer than %d characters", path, s.line,
+                        INI_MAX_LINE - 2);
     if (rc != 0)
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s:%d: syntax error: expected '[report]' or 'key = value'", path,
                         rc > 0 ? rc : s.line);

@@ -42,6 +42,8 @@ foreach(t claims figure reference_file bad_studies files browser browser_reader 
   set_tests_properties(report_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
                        ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
+# report_files compares two reports byte for byte: their date (the one clock-dependent field) is fixed
+set_tests_properties(report_files PROPERTIES ENVIRONMENT "${VBI_GL_TEST_ENV};SOURCE_DATE_EPOCH=1700000000")
 
 # Sweeps: the DAF map's colours and marker, the worst-case label, bad sweep folders.
 add_executable(report_check_sweep check_sweep.c)

@@ -23,6 +23,8 @@ expect_failure(${SRC}/bad/empty_item.ini ${OUT}/e "empty_item.ini" "value 2" "em
 expect_failure(${SRC}/bad/values_without_vary.ini ${OUT}/f "values_without_vary.ini" "study.vary")
 # one bad case in a folder: nothing of the good one is written either
 expect_failure(${SRC}/bad_folder ${OUT}/g "b_bad.ini" "motion.a" "x9")
+# a folder's report.ini with a mistyped key: named with its line and the keys it takes
+expect_failure(${SRC}/bad_report_ini ${OUT}/j "bad_report_ini/report.ini:3" "report.citaton" "report.title and report.citation")
 # a bad report.reference file: its line 7 holds a word for a number
 expect_failure(${SRC}/reference/bad_reference.ini ${OUT}/i "reference/bad_reference.csv:7: field 3 (theirs) 'three' is not a number")
 # an existing output folder keeps what it had and gets nothing new
