@@ -104,6 +104,13 @@ expect_run 1 "/dev/zero" "device" -- report "$work/ref/z.ini" -o "$work/o3d" -q
 mkdir -p "$work/sh0dir"; cp -r "$work/sh0/." "$work/sh0dir/"; rm "$work/sh0dir/sweep.csv"; mkdir "$work/sh0dir/sweep.csv"
 expect_run 1 "sweep.csv" "folder" -- sweep-merge "$work/sh0dir" "$work/sh1" -o "$work/o3e"
 
+# ---- 4. the bytes a run will write are bounded before it starts ---------------
+expect_run 1 "output.max_bytes" "GB" -- run $good -o "$work/o4a" -q --set bridge.modes=500 \
+    --set output.step=1e-6 --set motion.t_end=49
+[ -e "$work/o4a/history.csv" ] && bad "a refused run left history.csv" || ok
+expect_run 1 "output.max_bytes" -- run $good -o "$work/o4b" -q --set output.max_bytes=1000
+expect_run 0 -- run $good -o "$work/o4c" -q --set output.max_bytes=1e6 --set motion.t_end=0.2
+
 # ---- 5. sweep-merge never writes over one of its inputs ----------------------
 cp "$work/sh0/sweep.csv" "$work/sh0.before"
 expect_run 1 "is one of the shards" -- sweep-merge "$work/sh0" "$work/sh1" -o "$work/sh0"

@@ -142,6 +142,7 @@ typedef struct vbi_solver_settings {
 
 typedef struct vbi_output_settings {
     double step;                   /* sampling interval of history.csv, s */
+    double max_bytes;              /* bound on history.csv + wheels.csv, estimated before a run */
     int n_probes;                  /* extra deflection points */
     double probes[VBI_MAX_PROBES]; /* as fractions of the span */
 } vbi_output_settings;

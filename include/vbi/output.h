@@ -31,6 +31,15 @@ vbi_status vbi_wheels_open(vbi_history_writer **w, const char *path, const vbi_m
 /* A vbi_sample_fn: appends one row of wheels.csv. user is its writer. */
 int vbi_wheels_row(void *user, const vbi_sample *s, char *msg, size_t msgsz);
 
+/* The bytes history.csv and wheels.csv of a run of model m at this step are
+ * estimated to take (rows x columns x a typical number's length), with
+ * the rows and columns counted. */
+double vbi_output_bytes(const vbi_model *m, double step, double *rows, int *columns);
+
+/* Refuses (VBI_ERR_INPUT, naming output.max_bytes) a run whose files would
+ * pass c->output.max_bytes: called before the run starts. */
+vbi_status vbi_output_check_size(const vbi_case *c, const vbi_model *m, char *err, size_t errsz);
+
 /* Writes summary.json: peak, DAF, frequencies, contact forces, solver statistics. */
 vbi_status vbi_summary_write(const char *path, const vbi_case *c, const vbi_model *m,
                              const vbi_run_result *r, char *err, size_t errsz);

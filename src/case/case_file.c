@@ -174,6 +174,12 @@ static const key_def key_table[] = {
      "sampling interval of history.csv"},
     {"output", "probes", KEY_LIST, OFF(output.probes), NULL, RANGE_LO | RANGE_HI, 0, 1, "",
      "extra deflection points, fractions of the span, comma-separated"},
+    /* a guard against a mistyped step, not a quota: 4 GB is hours of a 500-mode run at
+     * the default step; up to 1e15 (a petabyte) for whoever means it */
+    {"output", "max_bytes", KEY_DOUBLE, OFF(output.max_bytes), NULL, RANGE_LO_OPEN | RANGE_HI, 0,
+     1e15, "bytes",
+     "most bytes a run may write to history.csv and wheels.csv, estimated from rows x columns "
+     "before it starts"},
 
     {"render", "backend", KEY_ENUM, OFF(render.backend), backend_names, ANY, "",
      "auto, osmesa or egl"},
@@ -281,7 +287,7 @@ void vbi_case_defaults(vbi_case *c)
     c->physics = (vbi_physics){.slope_traction = true, .convective_term = true, .gravity = 9.81};
     c->solver = (vbi_solver_settings){.method = VBI_METHOD_ERK, .rtol = 1e-8, .atol = 1e-10,
                                       .max_steps = 10000000};
-    c->output = (vbi_output_settings){.step = 0.005, .n_probes = 0};
+    c->output = (vbi_output_settings){.step = 0.005, .max_bytes = 4e9, .n_probes = 0};
     c->render = (vbi_render_settings){.backend = VBI_BACKEND_AUTO, .width = 1280, .height = 720,
                                       .fps = 30.0, .time_scale = 1.0, .exaggeration = NAN,
                                       .vehicle_exaggeration = NAN, .antialias = VBI_AA_ANALYTIC,

@@ -72,6 +72,7 @@ int cmd_run(int argc, char **argv)
     vbi_model m = {0};
     if (st == VBI_OK) st = cli_load_case(&args, &c, err, sizeof err);
     if (st == VBI_OK) st = vbi_model_init(&m, &c, err, sizeof err);
+    if (st == VBI_OK) st = vbi_output_check_size(&c, &m, err, sizeof err);
     if (st == VBI_OK) st = vbi_make_dirs(args.out_dir, err, sizeof err);
     run_files files = {NULL, NULL};
     if (st == VBI_OK) st = vbi_history_open(&files.history, history_path, &m, err, sizeof err);

@@ -107,14 +107,15 @@ static vbi_status open_writer(vbi_history_writer **out, const char *path, char *
     return VBI_OK;
 }
 
+/* The fixed columns of history.csv; q1..qN and the probes follow. */
+static const char head[] = "t,x_rear,x_front,v,a,w_mid,u_rear,u_front,u_body,theta,P_rear,P_front";
+
 vbi_status vbi_history_open(vbi_history_writer **out, const char *path, const vbi_model *m,
                             char *err, size_t errsz)
 {
     vbi_history_writer *w = NULL;
     vbi_status st = open_writer(&w, path, err, errsz);
     if (st) return st;
-    static const char head[] =
-        "t,x_rear,x_front,v,a,w_mid,u_rear,u_front,u_body,theta,P_rear,P_front";
     put_text(w, head, sizeof head - 1);
     char name[48];
     for (int n = 1; n <= m->modes; n++) {
@@ -193,4 +194,33 @@ int vbi_wheels_row(void *user, const vbi_sample *s, char *msg, size_t msgsz)
     }
     put_text(w, "\n", 1);
     return 0;
+}
+
+/* ---- the size of a run's files ---------------------------------------------- */
+
+/* A typical written number with its comma, "-1.234567891e-03,": ten digits, sign, point and
+ * exponent (zeros are shorter, so the estimate errs high for quiet runs). */
+#define FIELD_BYTES 17.0
+
+double vbi_output_bytes(const vbi_model *m, double step, double *rows, int *columns)
+{
+    int fixed = 1;
+    for (const char *p = head; *p; p++) fixed += *p == ',';
+    int wheel = (int)(sizeof wheel_columns / sizeof wheel_columns[0]);
+    *columns = fixed + m->modes + m->n_probes + 1 + wheel * m->n_wheels;
+    *rows = floor(m->t_end / step) + 2.0; /* t = 0, every step and the last row */
+    return *rows * *columns * FIELD_BYTES;
+}
+
+vbi_status vbi_output_check_size(const vbi_case *c, const vbi_model *m, char *err, size_t errsz)
+{
+    double rows;
+    int columns;
+    double bytes = vbi_output_bytes(m, c->output.step, &rows, &columns);
+    if (bytes <= c->output.max_bytes) return VBI_OK;
+    return vbi_fail(err, errsz, VBI_ERR_INPUT,
+                    "output.max_bytes = %g: history.csv and wheels.csv would take about %.3g GB "
+                    "(%.0f rows of %d numbers: output.step = %g s over %g s); raise output.step, "
+                    "shorten motion.t_end or raise output.max_bytes",
+                    c->output.max_bytes, bytes / 1e9, rows, columns, c->output.step, m->t_end);
 }

@@ -106,6 +106,7 @@ static vbi_status compute_run(pool *p, long run, vbi_road_cache *roads, char *ro
     memset(&r, 0, sizeof r);
     vbi_status st = vbi_sweep_run_case(p->s, run, &c, err, errsz);
     if (st == VBI_OK) st = vbi_model_init_cached(&m, &c, roads, err, errsz);
+    if (st == VBI_OK && p->o->keep_histories) st = vbi_output_check_size(&c, &m, err, errsz);
     if (st == VBI_OK && p->o->keep_histories) {
         char path[1100];
         snprintf(path, sizeof path, "%s/run-%ld.csv", p->hist_dir, run);
