@@ -235,7 +235,7 @@ scene_view renderer_detail_view(const vbi_renderer *r, const vbi_frame_state *f,
     const vbi_model *m = &r->model;
     double xc = f->wheels ? vehicle_centre_x(m, renderer_followed(r, f), f) : 0.0;
     /* a one-wheel vehicle gets the room of the paper's half car */
-    double width_m = fmax(m->axle_spacing, CLOSEUP_MIN_LENGTH) + 8.0;
+    double width_m = fmax(m->vehicle[0].length, CLOSEUP_MIN_LENGTH) + 8.0;
     scene_view v = r->main_view;
     v.s = (float)(b.w / width_m);
     v.x0 = xc;
