@@ -104,6 +104,20 @@ expect_run 1 "/dev/zero" "device" -- report "$work/ref/z.ini" -o "$work/o3d" -q
 mkdir -p "$work/sh0dir"; cp -r "$work/sh0/." "$work/sh0dir/"; rm "$work/sh0dir/sweep.csv"; mkdir "$work/sh0dir/sweep.csv"
 expect_run 1 "sweep.csv" "folder" -- sweep-merge "$work/sh0dir" "$work/sh1" -o "$work/o3e"
 
+# ---- 8. messages never quote a file vbi has not recognised -------------------
+printf 'root:$6$SECRETHASH:19000:0:99999:7:::\ndaemon:*:19000:0:99999:7:::\n' >"$work/shadow"
+printf '[motion]\nt_end = 0.3\n[report]\nreference = %s\n' "$work/shadow" >"$work/ref/s.ini"
+expect_run 1 "shadow:1" -- report "$work/ref/s.ini" -o "$work/o8a" -q
+grep -q -e SECRET -e root "$work/stderr" && bad "the reference message quotes the file: $(cat "$work/stderr")" || ok
+expect_run 1 "shadow:1" -- run "$work/shadow" -o "$work/o8b" -q
+grep -q -e SECRET -e root "$work/stderr" && bad "the case message quotes the file: $(cat "$work/stderr")" || ok
+# a recognised reference: a bad field is quoted short and escaped
+printf 't,theirs\n0,0\n0.1,\033[2J%s\n' "$(printf 'x%.0s' $(seq 1 300))" >"$work/ref/e.csv"
+printf '[motion]\nt_end = 0.3\n[report]\nreference = e.csv\n' >"$work/ref/e.ini"
+expect_run 1 "e.csv:3" '\x1b[2J' -- report "$work/ref/e.ini" -o "$work/o8c" -q
+[ "$(wc -c <"$work/stderr")" -lt 300 ] && ! grep -q $'\033' "$work/stderr" && ok ||
+    bad "the excerpt is not short and escaped: $(cat -v "$work/stderr")"
+
 # ---- 4. the bytes a run will write are bounded before it starts ---------------
 expect_run 1 "output.max_bytes" "GB" -- run $good -o "$work/o4a" -q --set bridge.modes=500 \
     --set output.step=1e-6 --set motion.t_end=49

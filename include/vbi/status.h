@@ -6,6 +6,7 @@
 #ifndef VBI_STATUS_H
 #define VBI_STATUS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 typedef enum vbi_status {
@@ -23,5 +24,14 @@ typedef enum vbi_status {
 /* Writes a formatted message into err (if err is not NULL) and returns status. */
 vbi_status vbi_fail(char *err, size_t errsz, vbi_status status, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+
+/* Size of an excerpt buffer: at most about 40 characters of the file's text. */
+#define VBI_EXCERPT_SIZE 48
+
+/* Quotes text[0, n) (or to its first NUL) for a message: printable ASCII as
+ * it is, every other byte (and \\, ') as \\xNN, cut with "..." to fit outsz.
+ * Returns out. Messages quote a file's text only through this, and only
+ * once vbi has recognised the file as its own format. */
+const char *vbi_excerpt(const char *text, size_t n, char *out, size_t outsz);
 
 #endif

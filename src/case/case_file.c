@@ -408,10 +408,11 @@ static int set_key(vbi_case *c, int vehicle, int idx, const char *value, const c
 {
     const key_def *k = &key_table[idx];
     const char *why;
-    char buf[160], name[96];
+    char buf[160], name[96], ex[2 * VBI_EXCERPT_SIZE];
     if (case_value_parse(case_key_field(c, vehicle, idx), k, value, &why) != 0) {
         vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: %s = '%s': %s; expected %s", where,
-                 case_key_name(c, vehicle, idx, name, sizeof name), value,
+                 case_key_name(c, vehicle, idx, name, sizeof name),
+                 vbi_excerpt(value, strlen(value), ex, sizeof ex),
                  why ? why : "malformed value", case_value_expected(k, buf, sizeof buf));
         return -1;
     }
@@ -484,15 +485,16 @@ static int other_entry(parse_state *ps, const char *section, const char *name, c
             return vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT, "%s: [%s] %s: %s", where, section,
                             name, msg);
     }
+    char ex[VBI_EXCERPT_SIZE];
     if (!known_section)
         vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
                  "%s:%d: unknown section [%s]; sections are case, bridge, vehicle, vehicle.NAME, "
                  "motion, road, physics, solver, output, render, study, report, figure",
-                 ps->path, ps->section_line, section);
+                 ps->path, ps->section_line, vbi_excerpt(section, strlen(section), ex, sizeof ex));
     else {
         vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
-                 "%s: unknown key '%s' in [%s] (see README.md, 'Case files')", where, name,
-                 section);
+                 "%s: unknown key '%s' in [%s] (see README.md, 'Case files')", where,
+                 vbi_excerpt(name, strlen(name), ex, sizeof ex), section);
         case_key_suggest_append(section, name, false, ps->err, ps->errsz);
     }
     return VBI_ERR_INPUT;
@@ -507,8 +509,8 @@ static int on_ini_entry(void *user, const char *section, const char *name, const
     int rc;
     if (section[0] == '\0')
         rc = vbi_fail(ps->err, ps->errsz, VBI_ERR_INPUT,
-                      "%s: '%s' comes before any [section]; keys belong to a section such as "
-                      "[bridge]", where, name);
+                      "%s: a key before any [section] (is this a case file?); keys belong to a "
+                      "section such as [bridge]", where);
     else if (strncmp(section, "vehicle.", 8) == 0)
         rc = named_entry(ps, section + 8, name, value, where);
     else {

@@ -106,10 +106,11 @@ static vbi_status read_header(reader *rd, vbi_reference *r, const char *line)
     char field[REPORT_REFERENCE_LABEL_SIZE];
     bool fits;
     const char *p = next_field(line, field, sizeof field, &fits);
+    /* not yet a reference file: nothing of it is quoted (it may be any file at all) */
     if (strcmp(field, "t") != 0)
         return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT,
-                        "%s:%d: the header must be t,<label 1>,<label 2>,... (its first field is '%s')", rd->path,
-                        rd->line, field);
+                        "%s:%d: not a reference file: the header must be t,<label 1>,<label 2>,... (the "
+                        "first line that is not a '#' comment)", rd->path, rd->line);
     while (p) {
         if (r->n_columns == REPORT_REFERENCE_MAX_COLUMNS)
             return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: more than %d reference columns", rd->path,
@@ -167,9 +168,10 @@ static vbi_status read_row(reader *rd, vbi_reference *r, const char *line, long 
     bool fits;
     const char *p = next_field(line, field, sizeof field, &fits);
     double t;
+    char ex[VBI_EXCERPT_SIZE], label[VBI_EXCERPT_SIZE];
     if (!fits || !number(field, &t))
-        return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: t '%.40s%s' is not a number", rd->path, rd->line,
-                        field, fits ? "" : "...");
+        return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: t '%s%s' is not a number", rd->path, rd->line,
+                        vbi_excerpt(field, sizeof field, ex, sizeof ex), fits ? "" : "...");
     if (r->n_rows > 0 && !(t > r->t[r->n_rows - 1]))
         return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: t = %.17g does not follow the previous row's %.17g",
                         rd->path, rd->line, t, r->t[r->n_rows - 1]);
@@ -180,8 +182,9 @@ static vbi_status read_row(reader *rd, vbi_reference *r, const char *line, long 
         if (j >= r->n_columns) continue; /* counted for the message below */
         double v = NAN;
         if (field[0] && (!fits || !number(field, &v)))
-            return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: field %d (%s) '%.40s%s' is not a number",
-                            rd->path, rd->line, j + 2, r->label[j], field, fits ? "" : "...");
+            return vbi_fail(rd->err, rd->errsz, VBI_ERR_INPUT, "%s:%d: field %d (%s) '%s%s' is not a number",
+                            rd->path, rd->line, j + 2, vbi_excerpt(r->label[j], sizeof r->label[j], label, sizeof label),
+                            vbi_excerpt(field, sizeof field, ex, sizeof ex), fits ? "" : "...");
         r->w[j][r->n_rows] = v;
     }
     if (fields != r->n_columns + 1)
