@@ -1,1 +1,1 @@
-target_sources(vbi PRIVATE status.c atomic_file.c clock.c decimal.c)
+target_sources(vbi PRIVATE status.c atomic_file.c clock.c decimal.c pool.c)

@@ -5,7 +5,6 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +12,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "common/pool.h"
 #include "render/renderer.h"
 #include "vbi/clock.h"
 #include "vbi/image.h"
@@ -20,92 +20,63 @@
 
 #define MAX_WORKERS 16
 
-typedef struct slot {
-    unsigned char *pixels;
-    long frame; /* -1: free */
-} slot;
+/* One frame loop: frame i is drawn into slot i % window on this thread and
+ * encoded from there on a worker (the pool frees the slot before frame
+ * i + window is drawn). */
+typedef struct frame_job {
+    vbi_renderer *r;
+    const vbi_render_track *tr;
+    const vbi_render_output *out;
+    FILE *video;
+    unsigned char **slots;
+    long n_slots;
+    size_t bytes;
+    vbi_render_stats *stats;
+    double produced_at; /* when the last frame was handed over */
+    double encode_seconds[MAX_WORKERS];
+} frame_job;
 
-typedef struct pool {
-    pthread_mutex_t lock;
-    pthread_cond_t changed;
-    slot *slots;
-    int n_slots;
-    long *queue; /* slot indices ready to encode, FIFO */
-    int q_head, q_count;
-    bool closing;
-    const char *dir;
-    vbi_frame_sink sink;
-    void *sink_user;
-    int width, height;
-    vbi_status status; /* first failure */
-    char err[VBI_ERRMSG_SIZE];
-    double encode_seconds;
-} pool;
-
-static vbi_status encode(pool *p, const slot *s, char *err, size_t errsz)
+static vbi_status encode(const frame_job *j, long frame, const unsigned char *px, char *err,
+                         size_t errsz)
 {
-    if (p->sink) return p->sink(p->sink_user, s->frame, s->pixels, p->width, p->height, err, errsz);
+    const vbi_render_output *out = j->out;
+    int w = j->r->rs.width, h = j->r->rs.height;
+    if (out->sink) return out->sink(out->sink_user, frame, px, w, h, err, errsz);
     char name[64], path[VBI_PATH_SIZE + 64];
-    snprintf(name, sizeof name, "frame_%05ld.png", s->frame + 1);
-    vbi_status st = vbi_join_path(path, sizeof path, p->dir, name, err, errsz);
-    if (!st)
-        st = vbi_png_write_rgba(path, s->pixels, p->width, p->height, true, err, errsz);
+    snprintf(name, sizeof name, "frame_%05ld.png", frame + 1);
+    vbi_status st = vbi_join_path(path, sizeof path, out->dir, name, err, errsz);
+    if (!st) st = vbi_png_write_rgba(path, px, w, h, true, err, errsz);
     return st;
 }
 
-static void *worker(void *arg)
+/* Pool hook, this thread: draws frame i and feeds ffmpeg. */
+static vbi_status draw_frame(void *user, long i, char *err, size_t errsz)
 {
-    pool *p = arg;
-    pthread_mutex_lock(&p->lock);
-    for (;;) {
-        while (p->q_count == 0 && !p->closing) pthread_cond_wait(&p->changed, &p->lock);
-        if (p->q_count == 0) break;
-        int i = (int)p->queue[p->q_head];
-        p->q_head = (p->q_head + 1) % p->n_slots;
-        p->q_count--;
-        bool failed = p->status != VBI_OK; /* read under the lock: workers write it */
-        pthread_mutex_unlock(&p->lock);
-        char err[VBI_ERRMSG_SIZE];
-        double t0 = vbi_wall_seconds();
-        vbi_status st = failed ? VBI_OK : encode(p, &p->slots[i], err, sizeof err);
-        double dt = vbi_wall_seconds() - t0;
-        pthread_mutex_lock(&p->lock);
-        p->encode_seconds += dt;
-        if (st && !p->status) {
-            p->status = st;
-            snprintf(p->err, sizeof p->err, "%s", err);
-        }
-        p->slots[i].frame = -1;
-        pthread_cond_broadcast(&p->changed);
-    }
-    pthread_mutex_unlock(&p->lock);
-    return NULL;
+    frame_job *j = user;
+    unsigned char *px = j->slots[i % j->n_slots];
+    double t0 = vbi_wall_seconds();
+    vbi_status st = renderer_draw_prepared(j->r, j->tr, vbi_render_track_frame(j->tr, i), px, err, errsz);
+    double t1 = vbi_wall_seconds();
+    if (!st && j->video && fwrite(px, 1, j->bytes, j->video) != j->bytes)
+        st = vbi_fail(err, errsz, VBI_ERR_IO, "writing frames to ffmpeg failed");
+    double t2 = vbi_wall_seconds();
+    j->stats->wait += t0 - j->produced_at;
+    j->stats->draw += t1 - t0;
+    j->stats->video += t2 - t1;
+    if (!st) j->stats->frames++;
+    j->produced_at = t2;
+    return st;
 }
 
-static int free_slot(pool *p)
+/* Pool hook, a worker: encodes frame i. */
+static vbi_status encode_frame(void *user, int worker, long i, char *err, size_t errsz)
 {
-    pthread_mutex_lock(&p->lock);
-    for (;;) {
-        for (int i = 0; i < p->n_slots; i++)
-            if (p->slots[i].frame < 0) { pthread_mutex_unlock(&p->lock); return i; }
-        pthread_cond_wait(&p->changed, &p->lock);
-    }
-}
-
-static void submit(pool *p, int i, long frame)
-{
-    pthread_mutex_lock(&p->lock);
-    p->slots[i].frame = frame;
-    p->queue[(p->q_head + p->q_count) % p->n_slots] = i;
-    p->q_count++;
-    pthread_cond_broadcast(&p->changed);
-    pthread_mutex_unlock(&p->lock);
-}
-
-static int cpu_count(void)
-{
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : n > MAX_WORKERS ? MAX_WORKERS : (int)n;
+    frame_job *j = user;
+    if (!j->out->write_png && !j->out->sink) return VBI_OK;
+    double t0 = vbi_wall_seconds();
+    vbi_status st = encode(j, i, j->slots[i % j->n_slots], err, errsz);
+    j->encode_seconds[worker] += vbi_wall_seconds() - t0;
+    return st;
 }
 
 /* ---- ffmpeg ---------------------------------------------------------------- */
@@ -214,85 +185,32 @@ static vbi_status remove_frames(const char *dir, char *err, size_t errsz)
 
 /* ---- the loop -------------------------------------------------------------- */
 
-static vbi_status pool_start(pool *p, const vbi_renderer *r, const vbi_render_output *out,
-                             int workers, pthread_t *threads, int *started, char *err, size_t errsz)
+/* Draws every frame on this thread while the pool encodes the ones drawn. */
+static vbi_status render_all(frame_job *j, int workers, char *err, size_t errsz)
 {
-    memset(p, 0, sizeof *p);
-    pthread_mutex_init(&p->lock, NULL);
-    pthread_cond_init(&p->changed, NULL);
-    p->dir = out->dir;
-    p->sink = out->sink;
-    p->sink_user = out->sink_user;
-    p->width = r->rs.width;
-    p->height = r->rs.height;
-    p->n_slots = workers + 2;
-    p->slots = calloc((size_t)p->n_slots, sizeof *p->slots);
-    p->queue = calloc((size_t)p->n_slots, sizeof *p->queue);
-    if (!p->slots || !p->queue) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
-    size_t bytes = (size_t)r->rs.width * (size_t)r->rs.height * 4;
-    for (int i = 0; i < p->n_slots; i++) {
-        p->slots[i].frame = -1;
-        p->slots[i].pixels = malloc(bytes);
-        if (!p->slots[i].pixels) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for frames");
+    bool encode_it = j->out->write_png || j->out->sink;
+    /* two spare slots: the next frame is drawn while `workers` are encoded */
+    j->n_slots = encode_it ? workers + 2 : 1;
+    j->slots = calloc((size_t)j->n_slots, sizeof *j->slots);
+    if (!j->slots) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
+    vbi_status st = VBI_OK;
+    for (long i = 0; !st && i < j->n_slots; i++)
+        if (!(j->slots[i] = malloc(j->bytes)))
+            st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for frames");
+    vbi_pool *pool = NULL;
+    if (!st) st = vbi_pool_create(&pool, encode_it ? workers : 1, err, errsz);
+    if (!st) {
+        renderer_prepare(j->r, j->tr);
+        j->produced_at = vbi_wall_seconds();
+        vbi_pool_job job = {.n = vbi_render_track_frames(j->tr), .window = j->n_slots, .user = j,
+                            .produce = draw_frame, .run = encode_frame};
+        st = vbi_pool_run(pool, &job, err, errsz);
     }
-    *started = 0;
-    for (int i = 0; (out->write_png || out->sink) && i < workers; i++) {
-        if (pthread_create(&threads[i], NULL, worker, p) != 0)
-            return vbi_fail(err, errsz, VBI_ERR_RENDER, "cannot start an encoding thread");
-        ++*started;
-    }
-    return VBI_OK;
-}
-
-static void pool_stop(pool *p, pthread_t *threads, int started)
-{
-    pthread_mutex_lock(&p->lock);
-    p->closing = true;
-    pthread_cond_broadcast(&p->changed);
-    pthread_mutex_unlock(&p->lock);
-    for (int i = 0; i < started; i++) pthread_join(threads[i], NULL);
-    for (int i = 0; p->slots && i < p->n_slots; i++) free(p->slots[i].pixels);
-    free(p->slots);
-    free(p->queue);
-    pthread_mutex_destroy(&p->lock);
-    pthread_cond_destroy(&p->changed);
-}
-
-static vbi_status pool_failure(pool *p, char *err, size_t errsz)
-{
-    pthread_mutex_lock(&p->lock);
-    vbi_status st = p->status;
-    if (st) vbi_fail(err, errsz, st, "%s", p->err);
-    pthread_mutex_unlock(&p->lock);
+    vbi_pool_free(pool);
+    for (long i = 0; i < j->n_slots; i++) free(j->slots[i]);
+    free(j->slots);
+    for (int w = 0; w < MAX_WORKERS; w++) j->stats->encode += j->encode_seconds[w];
     return st;
-}
-
-static vbi_status render_all(vbi_renderer *r, const vbi_render_track *tr, const vbi_render_output *out,
-                             pool *p, video *vid, vbi_render_stats *stats, char *err, size_t errsz)
-{
-    long n = vbi_render_track_frames(tr);
-    size_t bytes = (size_t)r->rs.width * (size_t)r->rs.height * 4;
-    for (long i = 0; i < n; i++) {
-        double t0 = vbi_wall_seconds();
-        bool encode_it = out->write_png || out->sink;
-        int s = encode_it ? free_slot(p) : 0;
-        double t1 = vbi_wall_seconds();
-        vbi_status st = pool_failure(p, err, errsz);
-        if (st) return st;
-        double t2 = vbi_wall_seconds();
-        st = renderer_draw_prepared(r, tr, vbi_render_track_frame(tr, i), p->slots[s].pixels, err, errsz);
-        double t3 = vbi_wall_seconds();
-        if (st) return st;
-        if (vid->pipe && fwrite(p->slots[s].pixels, 1, bytes, vid->pipe) != bytes)
-            return vbi_fail(err, errsz, VBI_ERR_IO, "writing frames to ffmpeg failed");
-        double t4 = vbi_wall_seconds();
-        if (encode_it) submit(p, s, i);
-        stats->wait += t1 - t0;
-        stats->draw += t3 - t2;
-        stats->video += t4 - t3;
-        stats->frames++;
-    }
-    return VBI_OK;
 }
 
 vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
@@ -312,17 +230,11 @@ vbi_status vbi_render_frames(vbi_renderer *r, const vbi_render_track *tr,
     memset(&vid, 0, sizeof vid);
     if (out->video_path) st = video_open(&vid, out->video_path, &r->rs, err, errsz);
     if (st) return st;
-    int workers = out->threads > 0 ? out->threads : cpu_count();
+    int workers = out->threads > 0 ? out->threads : vbi_cpu_count();
     if (workers > MAX_WORKERS) workers = MAX_WORKERS;
-    pool p;
-    pthread_t threads[MAX_WORKERS];
-    int started = 0;
-    st = pool_start(&p, r, out, workers, threads, &started, err, errsz);
-    if (!st) renderer_prepare(r, tr);
-    if (!st) st = render_all(r, tr, out, &p, &vid, stats, err, errsz);
-    pool_stop(&p, threads, started);
-    if (!st) st = pool_failure(&p, err, errsz);
-    stats->encode = p.encode_seconds;
+    frame_job j = {.r = r, .tr = tr, .out = out, .video = vid.pipe, .stats = stats,
+                   .bytes = (size_t)r->rs.width * (size_t)r->rs.height * 4};
+    st = render_all(&j, workers, err, errsz);
     char verr[VBI_ERRMSG_SIZE];
     vbi_status vst = video_close(&vid, st == VBI_OK, verr, sizeof verr);
     if (!st && vst) st = vbi_fail(err, errsz, vst, "%s", verr);

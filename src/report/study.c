@@ -2,15 +2,13 @@
  * a report simulated in parallel (each run its own model and solver). */
 #include <ctype.h>
 #include <errno.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "common/pool.h"
 #include "report/report_internal.h"
-
-#define MAX_THREADS 64
 
 /* The id of a study: its file name without directory and extension, reduced
  * to characters that are safe in file names and HTML ids. */
@@ -276,74 +274,39 @@ static vbi_status record_run(vbi_study_run *r, const vbi_model *m, char *err, si
     return vbi_simulate_case(&r->c, m, &s, 1, &r->result, err, errsz);
 }
 
+/* The runs of all studies, numbered in order for the pool. */
 typedef struct job_list {
-    pthread_mutex_t lock;
     vbi_study *studies;
     int n_studies;
-    int next_study, next_run; /* the next run to hand out */
-    vbi_status status;        /* the first failure */
-    char err[VBI_ERRMSG_SIZE];
 } job_list;
 
-/* Hands out the next run, or NULL when all are taken or one failed. */
-static vbi_study_run *take(job_list *j, const vbi_study **study)
+static vbi_status simulate_item(void *user, int worker, long i, char *err, size_t errsz)
 {
-    vbi_study_run *r = NULL;
-    pthread_mutex_lock(&j->lock);
-    while (!j->status && j->next_study < j->n_studies) {
-        vbi_study *s = &j->studies[j->next_study];
-        if (j->next_run < s->n_runs) {
-            r = &s->runs[j->next_run++];
-            *study = s;
-            break;
-        }
-        j->next_study++;
-        j->next_run = 0;
-    }
-    pthread_mutex_unlock(&j->lock);
-    return r;
-}
-
-static void *worker(void *arg)
-{
-    job_list *j = arg;
-    const vbi_study *s;
-    vbi_study_run *r;
-    while ((r = take(j, &s))) {
-        char err[VBI_ERRMSG_SIZE];
-        vbi_status st = simulate_run(r, err, sizeof err);
-        if (!st) continue;
-        pthread_mutex_lock(&j->lock);
-        if (!j->status) {
-            j->status = st;
-            if (s->varies)
-                snprintf(j->err, sizeof j->err, "%.300s: %s = %.100s: %.500s", s->path, s->base.study.vary, r->value, err);
-            else
-                snprintf(j->err, sizeof j->err, "%.300s: %.600s", s->path, err);
-        }
-        pthread_mutex_unlock(&j->lock);
-    }
-    return NULL;
+    (void)worker;
+    job_list *j = user;
+    vbi_study *s = j->studies;
+    while (i >= s->n_runs) i -= s++->n_runs;
+    vbi_study_run *r = &s->runs[i];
+    char why[VBI_ERRMSG_SIZE];
+    vbi_status st = simulate_run(r, why, sizeof why);
+    if (!st) return VBI_OK;
+    if (s->varies)
+        return vbi_fail(err, errsz, st, "%.300s: %s = %.100s: %.500s", s->path, s->base.study.vary,
+                        r->value, why);
+    return vbi_fail(err, errsz, st, "%.300s: %.600s", s->path, why);
 }
 
 vbi_status vbi_study_run_all(vbi_study *studies, int n, int threads, char *err, size_t errsz)
 {
-    if (threads <= 0) {
-        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = cpus < 1 ? 1 : (int)cpus;
-    }
-    if (threads > MAX_THREADS) threads = MAX_THREADS;
     job_list j = {.studies = studies, .n_studies = n};
-    pthread_mutex_init(&j.lock, NULL);
-    pthread_t tid[MAX_THREADS];
-    int started = 0;
-    for (int i = 0; i < threads; i++) {
-        if (pthread_create(&tid[i], NULL, worker, &j) != 0) break;
-        started++;
-    }
-    if (started == 0) worker(&j); /* no threads to be had: run them here */
-    for (int i = 0; i < started; i++) pthread_join(tid[i], NULL);
-    pthread_mutex_destroy(&j.lock);
-    if (j.status) return vbi_fail(err, errsz, j.status, "%s", j.err);
-    return VBI_OK;
+    long runs = 0;
+    for (int i = 0; i < n; i++) runs += studies[i].n_runs;
+    if (threads <= 0) threads = vbi_cpu_count();
+    if (threads > runs) threads = runs > 0 ? (int)runs : 1;
+    vbi_pool *pool = NULL;
+    vbi_status st = vbi_pool_create(&pool, threads, err, errsz);
+    vbi_pool_job job = {.n = runs, .user = &j, .run = simulate_item};
+    if (!st) st = vbi_pool_run(pool, &job, err, errsz);
+    vbi_pool_free(pool);
+    return st;
 }

@@ -1,6 +1,6 @@
-/* vbi_sweep_execute: a pool of threads over the runs of one shard.
+/* vbi_sweep_execute: the common pool (src/common/pool.h) over the runs of one shard.
  *
- * Workers claim run numbers in order from a shared counter and compute them
+ * Workers take run numbers in order and compute them
  * independently; a small reorder window puts the finished rows back in run
  * order before they are appended to DIR/sweep.journal. The journal is thus
  * always a prefix of the shard's rows, so a rerun resumes by counting its
@@ -9,13 +9,13 @@
  * the number of runs. */
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "common/pool.h"
 #include "sweep/sweep_internal.h"
 #include "vbi/clock.h"
 #include "vbi/io.h"
@@ -24,7 +24,7 @@
 
 enum { WINDOW_PER_THREAD = 64 };
 
-typedef struct pool {
+typedef struct shard {
     const vbi_sweep *s;
     const vbi_sweep_options *o;
     int shard_index, shard_count;
@@ -32,21 +32,15 @@ typedef struct pool {
     FILE *journal;
     const char *journal_path;
 
-    pthread_mutex_t mu;
-    pthread_cond_t cv;
     long next_claim, end_claim; /* local row numbers j: run = index + j * count */
-    long next_write;
     long window;
-    char *slots;                /* window rows of SWEEP_ROW_SIZE */
-    bool *ready;
+    char *slots;                /* window rows of SWEEP_ROW_SIZE, row j at j % window */
+    vbi_road_cache *roads;      /* one per worker: the runs of a sweep mostly share a road */
 
     sweep_tracker tr;
     long shard_runs, computed;
     double t0;
-    bool failed;
-    vbi_status status;
-    char err[VBI_ERRMSG_SIZE];
-} pool;
+} shard;
 
 static void append_number(char *row, size_t *n, size_t sz, double v)
 {
@@ -97,7 +91,7 @@ static void format_row(const vbi_sweep *s, long run, const vbi_run_result *r, vb
 }
 
 /* One crossing; returns its status, or VBI_ERR_IO (fatal) for a history file. */
-static vbi_status compute_run(pool *p, long run, vbi_road_cache *roads, char *row, char *err,
+static vbi_status compute_run(shard *p, long run, vbi_road_cache *roads, char *row, char *err,
                               size_t errsz)
 {
     vbi_case c;
@@ -129,101 +123,66 @@ static vbi_status compute_run(pool *p, long run, vbi_road_cache *roads, char *ro
     return VBI_OK;
 }
 
-static void fail_locked(pool *p, vbi_status st, const char *msg)
+static char *row_of(shard *p, long k)
 {
-    if (!p->failed) {
-        p->failed = true;
-        p->status = st;
-        sweep_copy(p->err, sizeof p->err, msg);
-    }
-    pthread_cond_broadcast(&p->cv);
+    return p->slots + (size_t)(k % p->window) * SWEEP_ROW_SIZE;
 }
 
-/* Appends every consecutive finished row to the journal; called locked. */
-static void flush_ready(pool *p)
+/* Pool hook, a worker: the run of row next_claim + k. */
+static vbi_status run_row(void *user, int worker, long k, char *err, size_t errsz)
 {
-    bool wrote = false;
-    while (!p->failed && p->ready[p->next_write % p->window]) {
-        long slot = p->next_write % p->window;
-        const char *row = p->slots + (size_t)slot * SWEEP_ROW_SIZE;
-        if (fputs(row, p->journal) == EOF) {
-            char msg[1200];
-            snprintf(msg, sizeof msg, "cannot append to '%s': %s", p->journal_path,
-                     strerror(errno));
-            fail_locked(p, VBI_ERR_IO, msg);
-            return;
-        }
-        sweep_tracker_add(&p->tr, p->shard_index + p->next_write * p->shard_count, row);
-        p->ready[slot] = false;
-        p->next_write++;
+    shard *p = user;
+    long run = p->shard_index + (p->next_claim + k) * p->shard_count;
+    return compute_run(p, run, &p->roads[worker], row_of(p, k), err, errsz);
+}
+
+/* Pool hook, in row order: appends finished rows to the journal. */
+static vbi_status append_rows(void *user, long first, long count, char *err, size_t errsz)
+{
+    shard *p = user;
+    for (long k = first; k < first + count; k++) {
+        const char *row = row_of(p, k);
+        if (fputs(row, p->journal) == EOF)
+            return vbi_fail(err, errsz, VBI_ERR_IO, "cannot append to '%s': %s", p->journal_path,
+                            strerror(errno));
+        sweep_tracker_add(&p->tr, p->shard_index + (p->next_claim + k) * p->shard_count, row);
         p->computed++;
-        wrote = true;
     }
-    if (!wrote) return;
     /* a crash loses at most the rows not yet flushed; resume recomputes them */
-    if (fflush(p->journal) != 0) fail_locked(p, VBI_ERR_IO, "cannot flush the sweep journal");
+    if (fflush(p->journal) != 0) return vbi_fail(err, errsz, VBI_ERR_IO, "cannot flush the sweep journal");
     if (p->o->progress)
         p->o->progress(p->o->progress_user, p->tr.rows, p->shard_runs, p->computed,
                        vbi_wall_seconds() - p->t0);
-    pthread_cond_broadcast(&p->cv);
-}
-
-static void *worker(void *arg)
-{
-    pool *p = arg;
-    char row[SWEEP_ROW_SIZE], err[VBI_ERRMSG_SIZE];
-    vbi_road_cache roads = {0}; /* this thread's: the runs of a sweep mostly share a road */
-    pthread_mutex_lock(&p->mu);
-    while (!p->failed && p->next_claim < p->end_claim) {
-        long j = p->next_claim++;
-        pthread_mutex_unlock(&p->mu);
-        vbi_status st = compute_run(p, p->shard_index + j * p->shard_count, &roads, row, err, sizeof err);
-        pthread_mutex_lock(&p->mu);
-        if (st != VBI_OK) { fail_locked(p, st, err); break; }
-        /* the row at next_write is being computed by a thread that never
-         * waits here, so this wait always ends */
-        while (!p->failed && j >= p->next_write + p->window) pthread_cond_wait(&p->cv, &p->mu);
-        if (p->failed) break;
-        memcpy(p->slots + (size_t)(j % p->window) * SWEEP_ROW_SIZE, row, strlen(row) + 1);
-        p->ready[j % p->window] = true;
-        flush_ready(p);
-    }
-    pthread_mutex_unlock(&p->mu);
-    vbi_road_cache_free(&roads);
-    return NULL;
+    return VBI_OK;
 }
 
 static int thread_count(const vbi_sweep_options *o, long todo)
 {
-    long n = o->threads > 0 ? o->threads : sysconf(_SC_NPROCESSORS_ONLN);
-    if (n < 1) n = 1;
-    if (n > 256) n = 256;
+    long n = o->threads > 0 ? o->threads : vbi_cpu_count();
+    if (n > VBI_POOL_MAX_THREADS) n = VBI_POOL_MAX_THREADS;
     if (n > todo) n = todo > 0 ? todo : 1;
     return (int)n;
 }
 
-static vbi_status run_pool(pool *p, int threads, char *err, size_t errsz)
+static vbi_status run_pool(shard *p, int threads, char *err, size_t errsz)
 {
+    vbi_pool *pool = NULL;
+    vbi_status st = vbi_pool_create(&pool, threads, err, errsz);
+    if (st) return st;
+    int workers = vbi_pool_workers(pool);
     p->window = (long)threads * WINDOW_PER_THREAD;
     p->slots = malloc((size_t)p->window * SWEEP_ROW_SIZE);
-    p->ready = calloc((size_t)p->window, sizeof *p->ready);
-    pthread_t *tid = calloc((size_t)threads, sizeof *tid);
-    if (!p->slots || !p->ready || !tid) {
-        free(p->slots); free(p->ready); free(tid);
-        return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %d threads", threads);
-    }
-    pthread_mutex_init(&p->mu, NULL);
-    pthread_cond_init(&p->cv, NULL);
-    int started = 0;
-    for (; started < threads; started++)
-        if (pthread_create(&tid[started], NULL, worker, p) != 0) break;
-    if (started == 0) worker(p); /* no thread could start: work here */
-    for (int i = 0; i < started; i++) pthread_join(tid[i], NULL);
-    pthread_cond_destroy(&p->cv);
-    pthread_mutex_destroy(&p->mu);
-    free(p->slots); free(p->ready); free(tid);
-    if (p->failed) return vbi_fail(err, errsz, p->status, "%s", p->err);
-    return VBI_OK;
+    p->roads = calloc((size_t)workers, sizeof *p->roads);
+    if (!p->slots || !p->roads)
+        st = vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory for %d threads", threads);
+    vbi_pool_job job = {.n = p->end_claim - p->next_claim, .window = p->window, .user = p,
+                        .run = run_row, .deliver = append_rows};
+    if (!st) st = vbi_pool_run(pool, &job, err, errsz);
+    vbi_pool_free(pool);
+    for (int w = 0; p->roads && w < workers; w++) vbi_road_cache_free(&p->roads[w]);
+    free(p->roads);
+    free(p->slots);
+    return st;
 }
 
 /* ---- the journal: create or resume ------------------------------------ */
@@ -236,7 +195,7 @@ static bool file_exists(const char *path)
 
 /* Reads an existing journal: checks its identity and header, counts the
  * complete rows (in run order) and cuts a torn last line. */
-static vbi_status resume_journal(pool *p, const char *meta, const char *header, char *err,
+static vbi_status resume_journal(shard *p, const char *meta, const char *header, char *err,
                                  size_t errsz)
 {
     FILE *f = fopen(p->journal_path, "rb");
@@ -282,11 +241,11 @@ static vbi_status resume_journal(pool *p, const char *meta, const char *header, 
     if (st == VBI_OK && rows > p->shard_runs)
         st = vbi_fail(err, errsz, VBI_ERR_INPUT, "'%s' has more rows than the sweep",
                       p->journal_path);
-    p->next_claim = p->next_write = rows;
+    p->next_claim = rows;
     return st;
 }
 
-static vbi_status open_journal(pool *p, const char *meta, const char *header, long *resumed,
+static vbi_status open_journal(shard *p, const char *meta, const char *header, long *resumed,
                                char *err, size_t errsz)
 {
     vbi_status st = VBI_OK;
@@ -392,13 +351,13 @@ vbi_status vbi_sweep_execute(const vbi_sweep *s, const char *out_dir, const vbi_
     stats->worst_daf = NAN;
     stats->worst_run = -1;
 
-    pool *p = calloc(1, sizeof *p);
+    shard *p = calloc(1, sizeof *p);
     if (!p) return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
     paths ps;
     char header[SWEEP_HEADER_SIZE], meta[256];
     sweep_header(s, header, sizeof header);
     sweep_meta_line(s->hash, s->runs, index, count, meta, sizeof meta);
-    *p = (pool){.s = s, .o = o, .shard_index = index, .shard_count = count,
+    *p = (shard){.s = s, .o = o, .shard_index = index, .shard_count = count,
                 .shard_runs = stats->shard_runs, .t0 = vbi_wall_seconds()};
     sweep_tracker_init(&p->tr, header);
     bool finished = false;

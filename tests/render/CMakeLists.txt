@@ -3,7 +3,7 @@
 # report them as ours, so the GL tests run with detect_leaks=0.
 set(VBI_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
 
-foreach(t test_png test_plot test_track test_pixels test_vehicles)
+foreach(t test_png test_plot test_track test_pixels test_vehicles test_frames)
   add_executable(render_${t} ${t}.c)
   target_include_directories(render_${t} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(render_${t} PRIVATE vbi)
@@ -25,6 +25,8 @@ foreach(backend osmesa egl)
   add_test(NAME render_vehicles_${backend} COMMAND render_test_vehicles ${backend})
   set_tests_properties(render_vehicles_${backend} PROPERTIES ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
+add_test(NAME render_frames_pool COMMAND render_test_frames osmesa)
+set_tests_properties(render_frames_pool PROPERTIES ENVIRONMENT "${VBI_GL_TEST_ENV}")
 foreach(mode bad_settings frame_count rerender deterministic backends video)
   add_test(NAME render_cli_${mode}
            COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DIMGCMP=$<TARGET_FILE:render_imgcmp>
@@ -33,6 +35,6 @@ foreach(mode bad_settings frame_count rerender deterministic backends video)
   set_tests_properties(render_cli_${mode} PROPERTIES ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
 foreach(t png plot_ticks track_frames pixels_osmesa_analytic pixels_osmesa_msaa pixels_egl_analytic
-          pixels_egl_msaa vehicles_osmesa vehicles_egl cli_bad_settings cli_frame_count cli_rerender cli_deterministic cli_backends cli_video)
+          pixels_egl_msaa vehicles_osmesa vehicles_egl frames_pool cli_bad_settings cli_frame_count cli_rerender cli_deterministic cli_backends cli_video)
   set_tests_properties(render_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS render)
 endforeach()
