@@ -159,9 +159,12 @@ typedef struct vbi_render_settings {
     int width, height;    /* frame size, px */
     double fps;           /* frames per second of the animation */
     double time_scale;    /* simulated seconds per animation second */
-    double exaggeration;  /* deflection and pitch factor; NAN means auto */
+    double exaggeration;  /* factor on deflections and the road profile; NAN means auto */
+    double vehicle_exaggeration; /* on each vehicle's motion relative to the road under it; NAN: auto */
     vbi_antialias antialias;
     bool force_arrows;    /* draw contact-force arrows */
+    char follow[VBI_NAME_SIZE + 12]; /* the vehicle the close-up and header follow; "auto" or empty:
+                                        the one nearest mid-span */
 } vbi_render_settings;
 
 typedef enum vbi_study_axis { VBI_AXIS_TIME = 0, VBI_AXIS_FRONT_POSITION = 1 } vbi_study_axis;
@@ -246,6 +249,11 @@ vbi_status vbi_case_set(vbi_case *c, const char *assignment, char *err, size_t e
 /* Checks ranges and the relations between keys; the message names the key,
  * where its value came from and what is allowed. */
 vbi_status vbi_case_validate(const vbi_case *c, char *err, size_t errsz);
+
+/* Checks render settings filled by hand (not read from a case, which
+ * vbi_case_validate checks) against the ranges of the render keys:
+ * "render.KEY = VALUE: what is allowed". */
+vbi_status vbi_render_settings_check(const vbi_render_settings *rs, char *err, size_t errsz);
 
 /* Where key "section.key" got its value: "FILE:LINE", "--set" or "default". */
 const char *vbi_case_key_origin(const vbi_case *c, const char *name, char *buf, size_t bufsz);
