@@ -9,6 +9,7 @@
 
 #include "common/pool.h"
 #include "report/report_internal.h"
+#include "vbi/io.h"
 #include "vbi/render.h"
 
 /* The id of a study: its file name without directory and extension, reduced
@@ -31,8 +32,8 @@ static void study_id(const char *path, char *id, size_t idsz)
  * the author's account of the case, shown in the report. */
 static char *opening_comment(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) return NULL;
+    FILE *f; /* the case file, which has been read and checked */
+    if (vbi_text_open(path, "case file", 0, &f, NULL, 0)) return NULL;
     char line[1024];
     size_t len = 0, cap = 0;
     char *text = NULL;
