@@ -2,7 +2,7 @@
 # studies, the report's files, and a headless browser opening it.
 set(VBI_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
 
-foreach(t test_claims test_figure test_reference)
+foreach(t test_claims test_figure test_reference test_study_flow)
   add_executable(report_${t} ${t}.c)
   target_include_directories(report_${t} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests/render)
   target_link_libraries(report_${t} PRIVATE vbi)
@@ -14,6 +14,7 @@ target_link_libraries(report_check_png PRIVATE vbi)
 add_test(NAME report_claims COMMAND report_test_claims)
 add_test(NAME report_figure COMMAND report_test_figure)
 add_test(NAME report_reference_file COMMAND report_test_reference)
+add_test(NAME report_study_flow COMMAND report_test_study_flow)
 add_test(NAME report_bad_studies
          COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/errors.cmake)
@@ -34,7 +35,7 @@ add_test(NAME report_extras
          COMMAND ${CMAKE_COMMAND} -DVBI=$<TARGET_FILE:vbi_cli> -DCHECK=$<TARGET_FILE:report_check_html>
                  -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/extras
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/extras.cmake)
-foreach(t claims figure reference_file bad_studies files browser reference extras)
+foreach(t claims figure reference_file study_flow bad_studies files browser reference extras)
   set_tests_properties(report_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} LABELS report
                        ENVIRONMENT "${VBI_GL_TEST_ENV}")
 endforeach()
