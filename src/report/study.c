@@ -249,6 +249,7 @@ bool vbi_study_run_per_wheel(const vbi_case *c)
 typedef struct recorder {
     vbi_study_run *run;
     long cap;
+    const vbi_model *m; /* the lead vehicle's motion (vbi_model_kinematics) */
 } recorder;
 
 static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
@@ -261,9 +262,10 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
         return 1;
     }
     long i = r->n++;
+    const vbi_kinematics kin = vbi_model_kinematics(rec->m, s->t);
     r->t[i] = s->t;
-    r->x_front[i] = s->kin.x[VBI_FRONT];
-    r->v[i] = s->kin.v;
+    r->x_front[i] = kin.x[VBI_FRONT];
+    r->v[i] = kin.v;
     r->w_mid[i] = s->w_mid;
     for (int j = 0; j < r->n_wheels && j < s->n_wheels; j++) {
         r->wheel_x[i * r->n_wheels + j] = s->wheels[j].x;
@@ -275,10 +277,10 @@ static int record(void *user, const vbi_sample *s, char *msg, size_t msgsz)
 /* The run's sample arrays and its wheels' names. */
 static vbi_status prepare_record(vbi_study_run *r, const vbi_model *m, recorder *rec, char *err, size_t errsz)
 {
-    *rec = (recorder){r, (long)(m->t_end / r->c.output.step) + 8};
+    *rec = (recorder){r, (long)(m->t_end / r->c.output.step) + 8, m};
     r->n_wheels = m->n_wheels;
     r->per_wheel = vbi_study_run_per_wheel(&r->c);
-    for (int i = 0; i < VBI_AXLES; i++) r->lead_wheel[i] = m->lead_wheel[i];
+    for (int i = 0; i < VBI_AXLES; i++) r->lead_wheel[i] = vbi_model_lead_axles(m).wheel[i];
     double **arrays[] = {&r->t, &r->x_front, &r->v, &r->w_mid};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
         *arrays[i] = malloc((size_t)rec->cap * sizeof(double));
