@@ -52,7 +52,8 @@ static void frames_alone(const vbi_study_run *r)
               "frequencies: %d modes kept of %d", r->modes, m.modes);
         double xf = vbi_model_kinematics(&m, r->result.t_at_max).x[VBI_FRONT];
         CHECK(r->x_front_at_max == xf, "front wheel at the peak %.17g, the model says %.17g", r->x_front_at_max, xf);
-        CHECK(r->lead_wheel[VBI_REAR] == m.lead_wheel[VBI_REAR] && r->lead_wheel[VBI_FRONT] == m.lead_wheel[VBI_FRONT],
+        vbi_lead_axles lead = vbi_model_lead_axles(&m);
+        CHECK(r->lead_wheel[VBI_REAR] == lead.wheel[VBI_REAR] && r->lead_wheel[VBI_FRONT] == lead.wheel[VBI_FRONT],
               "lead wheels %d %d", r->lead_wheel[VBI_REAR], r->lead_wheel[VBI_FRONT]);
     }
     vbi_render_track_free(tr);
