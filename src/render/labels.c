@@ -46,6 +46,11 @@ plot_rect labels_box(const text_atlas *ta, const label *l, const label_spot *sp)
     return (plot_rect){x - 1, top - 1, w + 2, bottom - top + 2};
 }
 
+const char *labels_text(const label_set *ls, int j)
+{
+    return ls->items[ls->placed[j]].text;
+}
+
 bool labels_overlap(plot_rect a, plot_rect b)
 {
     return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
@@ -76,6 +81,7 @@ void labels_draw(label_set *ls, const text_atlas *ta, canvas *cv)
             for (int s = 0; s < l->n_spots; s++) {
                 plot_rect b = labels_box(ta, l, &l->spot[s]);
                 if (!free_at(ls, b)) continue;
+                ls->placed[ls->n_boxes - ls->n_blocked] = i;
                 ls->boxes[ls->n_boxes++] = b;
                 text_draw(ta, cv, l->style, l->spot[s].x, l->spot[s].y, l->text, l->color,
                           l->spot[s].align);

@@ -31,6 +31,7 @@ typedef struct label_set {
     label items[LABELS_MAX];
     plot_rect boxes[LABELS_MAX + 4]; /* taken so far: kept-out regions, then the labels placed */
     int n_blocked;                   /* of boxes, the kept-out regions */
+    int placed[LABELS_MAX];          /* the item each placed box is of */
 } label_set;
 
 void labels_begin(label_set *ls, plot_rect clip);
@@ -51,6 +52,9 @@ plot_rect labels_box(const text_atlas *ta, const label *l, const label_spot *sp)
 /* Places every label, draws the placed ones and empties the list (the
  * boxes stay until the next labels_begin, for tests). */
 void labels_draw(label_set *ls, const text_atlas *ta, canvas *cv);
+
+/* The text of the j-th label placed by the last labels_draw. */
+const char *labels_text(const label_set *ls, int j);
 
 /* True if the two boxes share interior. */
 bool labels_overlap(plot_rect a, plot_rect b);

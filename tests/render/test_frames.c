@@ -16,8 +16,9 @@
  * - two trucks meeting: every frame while both are in view (t <= 9 s: 271
  *   frames) drawn, and no two labels' boxes meet, in either view, and each
  *   lies inside its panel;
- * - h = 0 braking says "no load transfer", h = 1.2 does not, and the header's
- *   vehicle follows render.follow. */
+ * - h = 0 braking says "no load transfer (h = 0)" in the close-up, h = 1.2
+ *   and constant speed do not; the vehicle followed is render.follow's, or
+ *   (auto) the first on the span and the last to leave it. */
 #include <dirent.h>
 #include <math.h>
 #include <stdlib.h>
@@ -304,22 +305,42 @@ static void check_labels(void)
 
 /* ---- what the frame says ---------------------------------------------------------- */
 
+/* Whether the close-up of frame k carries a label with this text. */
+static bool close_up_says(run *u, long k, const char *text)
+{
+    if (!draw(u, vbi_render_track_frame(u->tr, k))) return false;
+    const plot_rect *b;
+    int n = renderer_label_boxes(u->r, 1, &b);
+    for (int j = 0; j < n; j++)
+        if (strcmp(labels_text(&u->r->labels[1], j), text) == 0) return true;
+    return false;
+}
+
 static void check_notes(void)
 {
-    /* braking with h = 0: the model has no load transfer; with h = 1.2 it has */
+    /* braking with h = 0: the model has no load transfer and the close-up
+     * says so, while braking and once stopped; with h = 1.2, or at constant
+     * speed, it does not */
+    static const char note[] = "no load transfer (h = 0)";
     run u;
     const char *h0[] = {"motion.a=-6", NULL}, *h12[] = {"motion.a=-6", "vehicle.cg_height=1.2", NULL};
     if (run_case(&u, "h0", "cases/paper.ini", h0)) {
+        long n = vbi_render_track_frames(u.tr);
         CHECK(vbi_vehicle_no_load_transfer(&u.m, 0, 0, u.m.t_end), "h = 0 braking: no load transfer");
         CHECK(vbi_vehicle_no_load_transfer(&u.m, 0, u.m.t_end, u.m.t_end) == false,
               "once parked it no longer brakes");
+        CHECK(close_up_says(&u, 10, note) && close_up_says(&u, n - 1, note), "h = 0: the close-up says '%s'", note);
     }
     run_free(&u);
-    if (run_case(&u, "h12", "cases/paper.ini", h12))
+    if (run_case(&u, "h12", "cases/paper.ini", h12)) {
         CHECK(!vbi_vehicle_no_load_transfer(&u.m, 0, 0, u.m.t_end), "h = 1.2: load transfer");
+        CHECK(!close_up_says(&u, 10, note), "h = 1.2: no note");
+    }
     run_free(&u);
-    if (run_case(&u, "steady", "cases/paper.ini", NULL))
+    if (run_case(&u, "steady", "cases/paper.ini", NULL)) {
         CHECK(!vbi_vehicle_no_load_transfer(&u.m, 0, 0, u.m.t_end), "constant speed: nothing to say");
+        CHECK(!close_up_says(&u, 10, note), "constant speed: no note");
+    }
     run_free(&u);
     /* render.follow: the header and close-up keep to the named vehicle */
     const char *follow[] = {"render.follow=west", NULL};
