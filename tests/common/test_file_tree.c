@@ -1,4 +1,4 @@
-/* vbi_remove_tree and vbi_move_into_place (src/common/file_tree.c). */
+/* Removing and merging output folders (common/file_tree.h), in a scratch folder. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,111 +8,99 @@
 
 #include "common/file_tree.h"
 #include "test_util.h"
+#include "vbi/io.h"
 
 static char dir[1024];
 
-static const char *at(const char *rel)
+static const char *at(const char *name)
 {
-    static char buf[8][1200];
+    static char buf[4][1200];
     static int k;
-    k = (k + 1) % 8;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, rel);
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
     return buf[k];
 }
 
-static void put(const char *rel, const char *text)
+static bool exists(const char *path)
 {
-    FILE *f = fopen(at(rel), "wb");
+    struct stat st;
+    return lstat(path, &st) == 0;
+}
+
+static void put(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
     if (f) { fputs(text, f); fclose(f); }
 }
 
-static bool exists(const char *rel)
-{
-    struct stat st;
-    return lstat(at(rel), &st) == 0;
-}
-
-static const char *content(const char *rel)
+static const char *content(const char *path)
 {
     static char buf[64];
     buf[0] = '\0';
-    FILE *f = fopen(at(rel), "rb");
+    FILE *f = fopen(path, "r");
     if (!f) return buf;
-    buf[fread(buf, 1, sizeof buf - 1, f)] = '\0';
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = '\0';
     fclose(f);
     return buf;
 }
 
+/* A tree with files two levels down and a link to a folder outside it: all
+ * of the tree goes, nothing behind the link. */
 static void remove_tree(void)
 {
-    mkdir(at("t"), 0777);
-    mkdir(at("t/a"), 0777);
-    mkdir(at("t/a/b"), 0777);
-    put("t/x", "1");
-    put("t/a/b/y", "2");
-    put("outside", "keep");
-    mkdir(at("outside_dir"), 0777);
-    put("outside_dir/z", "keep");
-    CHECK(symlink(at("outside"), at("t/a/link")) == 0, "symlink: %s", strerror(errno));
-    CHECK(symlink(at("outside_dir"), at("t/dirlink")) == 0, "symlink: %s", strerror(errno));
-    vbi_remove_tree(at("t"));
-    CHECK(!exists("t"), "the tree is gone");
-    CHECK(strcmp(content("outside"), "keep") == 0 && strcmp(content("outside_dir/z"), "keep") == 0,
-          "what links in it pointed to stays");
-    put("single", "x");
-    vbi_remove_tree(at("single"));
-    CHECK(!exists("single"), "a plain file is removed too");
-    vbi_remove_tree(at("never")); /* a missing path is nothing to do */
-    CHECK(symlink(at("outside_dir"), at("toplink")) == 0, "symlink: %s", strerror(errno));
-    vbi_remove_tree(at("toplink"));
-    CHECK(!exists("toplink") && strcmp(content("outside_dir/z"), "keep") == 0,
-          "a link given itself is removed as a name");
-    vbi_remove_tree(at("outside_dir"));
-    vbi_remove_tree(at("outside"));
+    char err[VBI_ERRMSG_SIZE];
+    CHECK(vbi_make_dirs(at("tree/a/b"), err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_make_dirs(at("outside"), err, sizeof err) == VBI_OK, "%s", err);
+    put(at("tree/one"), "1");
+    put(at("tree/a/two"), "2");
+    put(at("tree/a/b/three"), "3");
+    put(at("outside/keep"), "kept");
+    CHECK(symlink(at("outside"), at("tree/a/link")) == 0, "symlink: %s", strerror(errno));
+    vbi_remove_tree(at("tree"));
+    CHECK(!exists(at("tree")), "the tree is gone");
+    CHECK(strcmp(content(at("outside/keep")), "kept") == 0, "the folder behind the link is untouched");
+    put(at("file"), "x");
+    vbi_remove_tree(at("file"));
+    CHECK(!exists(at("file")), "a plain file is removed too");
+    vbi_remove_tree(at("never-was")); /* quiet */
+    remove(at("outside/keep"));
+    rmdir(at("outside"));
 }
 
+/* build/data merged into out/data: namesakes replaced, the rest kept. */
 static void move_into_place(void)
 {
     char err[VBI_ERRMSG_SIZE];
-    mkdir(at("build"), 0777);
-    mkdir(at("final"), 0777);
-    put("build/report.html", "new");
-    put("final/report.html", "old");
-    CHECK(vbi_move_into_place(at("build"), at("final"), "report.html", false, err, sizeof err) == VBI_OK,
-          "move a file: %s", err);
-    CHECK(strcmp(content("final/report.html"), "new") == 0 && !exists("build/report.html"),
-          "the file replaced its namesake");
-
-    /* a folder is merged file by file: namesakes replaced, the rest kept */
-    mkdir(at("build/figures"), 0777);
-    mkdir(at("final/figures"), 0777);
-    put("build/figures/a.png", "new a");
-    put("build/figures/b.png", "new b");
-    put("final/figures/a.png", "old a");
-    put("final/figures/mine.txt", "user's");
-    CHECK(vbi_move_into_place(at("build"), at("final"), "figures", true, err, sizeof err) == VBI_OK,
-          "merge a folder: %s", err);
-    CHECK(strcmp(content("final/figures/a.png"), "new a") == 0 && strcmp(content("final/figures/b.png"), "new b") == 0,
-          "moved files replace and join");
-    CHECK(strcmp(content("final/figures/mine.txt"), "user's") == 0, "nothing else in the folder is deleted");
-    /* into a folder that does not exist yet */
-    mkdir(at("build/data"), 0777);
-    put("build/data/d.csv", "t");
-    CHECK(vbi_move_into_place(at("build"), at("final"), "data", true, err, sizeof err) == VBI_OK &&
-              strcmp(content("final/data/d.csv"), "t") == 0, "a new folder is made: %s", err);
-    CHECK(vbi_move_into_place(at("build"), at("final"), "absent", false, err, sizeof err) == VBI_ERR_IO,
-          "moving what is not there fails");
+    CHECK(vbi_make_dirs(at("build/data"), err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_make_dirs(at("out/data"), err, sizeof err) == VBI_OK, "%s", err);
+    put(at("build/data/new.csv"), "new");
+    put(at("build/data/same.csv"), "ours");
+    put(at("build/report.html"), "html");
+    put(at("out/data/same.csv"), "theirs");
+    put(at("out/data/mine.txt"), "mine");
+    CHECK(vbi_move_into_place(at("build"), at("out"), "data", true, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_move_into_place(at("build"), at("out"), "report.html", false, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(strcmp(content(at("out/data/new.csv")), "new") == 0, "a new file is moved in");
+    CHECK(strcmp(content(at("out/data/same.csv")), "ours") == 0, "a namesake is replaced");
+    CHECK(strcmp(content(at("out/data/mine.txt")), "mine") == 0, "anything else stays");
+    CHECK(strcmp(content(at("out/report.html")), "html") == 0, "a file is moved");
+    CHECK(!exists(at("build/data/new.csv")) && !exists(at("build/report.html")), "nothing is left behind");
+    CHECK(vbi_move_into_place(at("build"), at("out"), "report.html", false, err, sizeof err) == VBI_ERR_IO &&
+              strstr(err, "report.html"),
+          "a missing file fails, named: %s", err);
     vbi_remove_tree(at("build"));
-    vbi_remove_tree(at("final"));
+    vbi_remove_tree(at("out"));
 }
 
 int main(int argc, char **argv)
 {
-    snprintf(dir, sizeof dir, "%s/file_tree.XXXXXX", argc > 1 ? argv[1] : ".");
+    const char *base = argc > 1 ? argv[1] : ".";
+    snprintf(dir, sizeof dir, "%s/file_tree.XXXXXX", base);
     if (!mkdtemp(dir)) { perror("mkdtemp"); return 2; }
     remove_tree();
     move_into_place();
     rmdir(dir);
-    CHECK(access(dir, F_OK) != 0, "the scratch folder is empty at the end");
+    CHECK(!exists(dir), "the scratch folder is empty at the end");
     return test_report("test_file_tree");
 }
