@@ -35,7 +35,7 @@ expect 1 "case.ini:2" "[brige]" -- "$(case_file '; comment' '[brige]' 'span = 1'
 expect 1 "case.ini:3" "spam" -- "$(case_file '[bridge]' 'span = 100' 'spam = 1')"
 expect 1 "case.ini:2" "bridge.span" "12x" -- "$(case_file '[bridge]' 'span = 12x')"
 expect 1 "case.ini:2" "bridge.mass" "nan" -- "$(case_file '[bridge]' 'mass = nan')"
-expect 1 "case.ini:2" "bridge.mass" "> 0" -- "$(case_file '[bridge]' 'mass = -15300')"
+expect 1 "case.ini:2" "bridge.mass" ">= 1" -- "$(case_file '[bridge]' 'mass = -15300')"
 expect 1 "case.ini:3" "vehicle.body_mass" -- "$(case_file '' '[vehicle]' 'body_mass = -1')"
 expect 1 "case.ini:2" "bridge.EI" -- "$(case_file '[bridge]' 'EI = 0')"
 expect 1 "case.ini:2" "syntax error" -- "$(case_file '[bridge]' 'this line has no equals sign')"

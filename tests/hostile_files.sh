@@ -104,6 +104,14 @@ expect_run 1 "/dev/zero" "device" -- report "$work/ref/z.ini" -o "$work/o3d" -q
 mkdir -p "$work/sh0dir"; cp -r "$work/sh0/." "$work/sh0dir/"; rm "$work/sh0dir/sweep.csv"; mkdir "$work/sh0dir/sweep.csv"
 expect_run 1 "sweep.csv" "folder" -- sweep-merge "$work/sh0dir" "$work/sh1" -o "$work/o3e"
 
+# ---- 6. physical inputs bounded where the model means something, the key named --
+for kv in bridge.EI=1e308 physics.gravity=1e308 bridge.span=1e-300 motion.v0=1e308 bridge.span=1e308; do
+    expect_run 1 "${kv%%=*}" "must be" -- run $good -o "$work/o6" -q --set "$kv"
+done
+expect_run 1 "bridge.mass" "too small for a double" -- run $good -o "$work/o6" -q --set bridge.mass=1e-310
+expect_run 1 "--at" "decimal number" -- render $good -o "$work/o6r" --at nan
+grep -q "unknown option" "$work/stderr" && bad "--at nan is called an unknown option" || ok
+
 # ---- 8. messages never quote a file vbi has not recognised -------------------
 printf 'root:$6$SECRETHASH:19000:0:99999:7:::\ndaemon:*:19000:0:99999:7:::\n' >"$work/shadow"
 printf '[motion]\nt_end = 0.3\n[report]\nreference = %s\n' "$work/shadow" >"$work/ref/s.ini"

@@ -36,9 +36,20 @@ static const char *const class_names[] = {"A", "B", "C", "D", "E", "F", "G", "H"
 static const key_def key_table[] = {
     {"case", "title", KEY_STRING, OFF(title), NULL, ANY, "", "title shown in frames and reports (default: the case file's name)"},
 
-    {"bridge", "span", KEY_DOUBLE, OFF(bridge.span), NULL, POS, "m", "span L"},
-    {"bridge", "mass", KEY_DOUBLE, OFF(bridge.mass), NULL, POS, "kg/m", "mass per length m"},
-    {"bridge", "EI", KEY_DOUBLE, OFF(bridge.EI), NULL, POS, "N m^2", "flexural stiffness"},
+    /* Physical bounds (issue 13): values outside them are no bridge or vehicle the model
+     * describes, and past them the modal frequencies (n^2 pi^2/L^2 sqrt(EI/m)) or the
+     * crossing time overflow or underflow in the solver instead of failing here with the
+     * key named. Each bound is a factor of 10 to 1000 beyond any real structure:
+     * span 1 m (a culvert) to 10 km (beyond the longest spans); mass 1 kg/m to 1e7 kg/m;
+     * EI 1 N m^2 to 1e16 N m^2 (the stiffest decks are ~1e13); g 0.01 to 100 m/s^2 (the
+     * Moon's 1.6 and the Earth's 9.81 inside); speeds to 1000 m/s (no vehicle is
+     * faster; the crossing still has some steps); accelerations to 1000 m/s^2. */
+    {"bridge", "span", KEY_DOUBLE, OFF(bridge.span), NULL, RANGE_LO | RANGE_HI, 1, 1e4, "m",
+     "span L"},
+    {"bridge", "mass", KEY_DOUBLE, OFF(bridge.mass), NULL, RANGE_LO | RANGE_HI, 1, 1e7, "kg/m",
+     "mass per length m"},
+    {"bridge", "EI", KEY_DOUBLE, OFF(bridge.EI), NULL, RANGE_LO | RANGE_HI, 1, 1e16, "N m^2",
+     "flexural stiffness"},
     {"bridge", "damping", KEY_DOUBLE, OFF(bridge.damping), NULL, NONNEG, "N s/m^2",
      "distributed viscous damping c"},
     {"bridge", "damping_ratio", KEY_DOUBLE, OFF(bridge.damping_ratio), NULL,
@@ -104,8 +115,9 @@ static const key_def key_table[] = {
     {"vehicle", "tyre_damping", KEY_AUTO_DOUBLE, OFF(vehicle.tyre_damping), NULL, NONNEG, "N s/m",
      "one-wheel models: tyre damping, quarter_car (auto: the half car's rear + front)"},
 
-    {"motion", "v0", KEY_DOUBLE, OFF(motion.v0), NULL, NONNEG, "m/s", "speed at t = 0"},
-    {"motion", "a", KEY_DOUBLE, OFF(motion.a), NULL, ANY, "m/s^2",
+    {"motion", "v0", KEY_DOUBLE, OFF(motion.v0), NULL, RANGE_LO | RANGE_HI, 0, 1000, "m/s",
+     "speed at t = 0"},
+    {"motion", "a", KEY_DOUBLE, OFF(motion.a), NULL, RANGE_LO | RANGE_HI, -1000, 1000, "m/s^2",
      "uniform acceleration (negative: braking, the vehicle stops at -v0/a)"},
     {"motion", "front_start", KEY_DOUBLE, OFF(motion.front_start), NULL, ANY, "m",
      "x of the front axle at t = 0"},
@@ -157,7 +169,8 @@ static const key_def key_table[] = {
      "traction's vertical component F_i Y'(x_i)"},
     {"physics", "convective_term", KEY_BOOL, OFF(physics.convective_term), NULL, ANY, "",
      "v Y'(x_i) in the road rate under each tyre"},
-    {"physics", "gravity", KEY_DOUBLE, OFF(physics.gravity), NULL, POS, "m/s^2", "g"},
+    {"physics", "gravity", KEY_DOUBLE, OFF(physics.gravity), NULL, RANGE_LO | RANGE_HI, 0.01, 100,
+     "m/s^2", "g"},
 
     {"solver", "method", KEY_ENUM, OFF(solver.method), method_names, ANY, "",
      "erk (ARKODE explicit Runge-Kutta, see solver.erk_table) or bdf (CVODE)"},

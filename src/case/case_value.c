@@ -2,6 +2,7 @@
  * (vbi_case_get) as a case file would hold it. */
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,12 +14,17 @@
 
 #define OFF(member) offsetof(vbi_case, member)
 
-static int parse_double(const char *text, double *out)
+static int parse_double(const char *text, double *out, const char **why)
 {
     char *end;
     errno = 0;
     double v = vbi_strtod_decimal(text, &end);
-    if (end == text || errno == ERANGE) return -1;
+    if (end == text) return -1;
+    if (errno == ERANGE) { /* a number, just not one a double holds well */
+        *why = fabs(v) <= DBL_MIN ? "too small for a double (a nonzero |x| >= 2.3e-308)"
+                                  : "too large for a double (|x| < 1.8e308)";
+        return -1;
+    }
     while (isspace((unsigned char)*end)) end++;
     if (*end != '\0' || !isfinite(v)) return -1;
     *out = v;
@@ -126,7 +132,7 @@ static int parse_pairs(char *field, const char *text, const char **why)
         if (!colon) { *why = "a point lacks its ':'"; return -1; }
         *colon = '\0';
         if (n == VBI_MAX_PROFILE_POINTS) { *why = "more than 32 points"; return -1; }
-        if (parse_double(item, &first[n]) != 0 || parse_double(colon + 1, &second[n]) != 0)
+        if (parse_double(item, &first[n], why) != 0 || parse_double(colon + 1, &second[n], why) != 0)
             return -1;
         n++;
     }
@@ -151,7 +157,7 @@ static int parse_list(char *field, const char *text, const char **why)
         while (isspace((unsigned char)*v)) v++;
         if (*v == '\0') { if (last && n > 0) break; return -1; } /* blank after a last comma */
         if (n == VBI_MAX_PROBES) { *why = "more than 32 values"; return -1; }
-        if (parse_double(v, &values[n]) != 0) return -1;
+        if (parse_double(v, &values[n], why) != 0) return -1;
         n++;
     }
     if (got < 0) return -1;
@@ -165,10 +171,10 @@ int case_value_parse(char *field, const key_def *k, const char *text, const char
     *why = NULL;
     switch (k->type) {
     case KEY_DOUBLE:
-        return parse_double(text, (double *)field);
+        return parse_double(text, (double *)field, why);
     case KEY_AUTO_DOUBLE:
         if (strcmp(text, "auto") == 0) { *(double *)field = NAN; return 0; }
-        return parse_double(text, (double *)field);
+        return parse_double(text, (double *)field, why);
     case KEY_INT: {
         long v;
         if (parse_long(text, &v) != 0) return -1;

@@ -33,11 +33,16 @@ static int extra_option(void *user, int argc, char **argv, int i)
     render_options *o = user;
     if (strcmp(argv[i], "--video") == 0) { o->video = true; return 1; }
     if (strcmp(argv[i], "--at") == 0) {
-        if (i + 1 >= argc) { o->bad = "--at needs a time in seconds"; return 0; }
+        /* a bad value is consumed with its option, so the message is this one, not
+         * "unknown option" */
+        if (i + 1 >= argc) { o->bad = "--at needs a time in seconds"; return 1; }
         char *end;
         errno = 0;
         o->at = strtod(argv[i + 1], &end);
-        if (end == argv[i + 1] || *end || errno || !isfinite(o->at)) { o->bad = "--at needs a time in seconds"; return 0; }
+        if (end == argv[i + 1] || *end || errno || !isfinite(o->at) || o->at < 0) {
+            o->bad = "--at: expected a time in seconds, a decimal number >= 0";
+            return 2;
+        }
         o->still = true;
         return 2;
     }
