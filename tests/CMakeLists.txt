@@ -44,6 +44,13 @@ add_test(NAME report_set COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_set.sh $<TAR
 set_tests_properties(report_set PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" LABELS report)
 
+# Progress on a terminal (a pseudo-terminal), none when not one or with --quiet.
+find_program(PYTHON3 python3 REQUIRED)
+add_test(NAME cli_progress COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_progress.py $<TARGET_FILE:vbi_cli>
+                                   ${CMAKE_CURRENT_BINARY_DIR}/cli_progress)
+set_tests_properties(cli_progress PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" LABELS render)
+
 # The command-line contract users' scripts rely on, checked by the shared tool.
 find_program(PYTHON3 python3 REQUIRED)
 set(VBI_CONTRACT_TOOL ${CMAKE_SOURCE_DIR}/../shared/tools/check-contract)

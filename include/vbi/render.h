@@ -27,6 +27,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "vbi/progress.h"
 #include "vbi/solver.h"
 
 /* One wheel in a frame: what vbi_wheel_state says of it that is drawn. */
@@ -152,6 +153,7 @@ typedef struct vbi_render_output {
     bool write_png;         /* false: render and read back only (benchmarks) */
     vbi_frame_sink sink;    /* if not NULL, frames go to it instead of PNG files */
     void *sink_user;
+    vbi_progress progress;  /* told "frames", i of n, after each frame is drawn */
 } vbi_render_output;
 
 /* Seconds spent in each stage of vbi_render_frames (wall clock on the

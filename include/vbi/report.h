@@ -21,6 +21,7 @@
 
 #include "vbi/case.h"
 #include "vbi/figure.h"
+#include "vbi/progress.h"
 #include "vbi/solver.h"
 
 #define VBI_STUDY_MAX_VALUES VBI_FIGURE_MAX_CURVES
@@ -145,6 +146,7 @@ typedef struct vbi_report_options {
     const char *command;  /* shown in the report as how it was made; NULL: none */
     const char *const *sets; /* "section.key=value" overrides applied to every case file after */
     int n_sets;              /* it is read, as --set does for vbi run */
+    vbi_progress progress;   /* told each stage: simulating, figures i of n, animations i of n */
 } vbi_report_options;
 
 typedef struct vbi_report_stats {

@@ -26,6 +26,7 @@ typedef struct render_options {
     bool still, video;
     double at;
     const char *bad;
+    cli_progress progress;
 } render_options;
 
 static int extra_option(void *user, int argc, char **argv, int i)
@@ -45,7 +46,7 @@ static int extra_option(void *user, int argc, char **argv, int i)
 }
 
 static vbi_status simulate(const vbi_case *c, const vbi_model *m, vbi_render_track **tr,
-                           const render_options *o, char *err, size_t errsz)
+                           render_options *o, char *err, size_t errsz)
 {
     vbi_status st = vbi_render_track_create(m, &c->render, tr, err, errsz);
     if (st) return st;
@@ -53,6 +54,7 @@ static vbi_status simulate(const vbi_case *c, const vbi_model *m, vbi_render_tra
         return vbi_fail(err, errsz, VBI_ERR_INPUT, "--at %g: the run lasts from 0 to %g s", o->at, m->t_end);
     vbi_sampler s[3];
     vbi_render_track_samplers(*tr, s);
+    cli_progress_wrap(&o->progress, &s[0], m->t_end);
     int n = 2;
     if (o->still) s[n++] = vbi_render_track_still_sampler(*tr, o->at);
     vbi_run_result result;
@@ -64,7 +66,7 @@ static vbi_status simulate(const vbi_case *c, const vbi_model *m, vbi_render_tra
 }
 
 static vbi_status render(const vbi_case *c, const vbi_model *m, const vbi_render_track *tr,
-                         const cli_case_args *a, const render_options *o, char *err, size_t errsz)
+                         const cli_case_args *a, render_options *o, char *err, size_t errsz)
 {
     vbi_renderer *r;
     vbi_status st = vbi_renderer_create(&c->render, m, c->title, &r, err, errsz);
@@ -81,8 +83,10 @@ static vbi_status render(const vbi_case *c, const vbi_model *m, const vbi_render
     st = vbi_join_path(path, sizeof path, a->out_dir, "frames", err, errsz);
     if (!st && o->video) st = vbi_join_path(video, sizeof video, a->out_dir, "crossing.mp4", err, errsz);
     vbi_render_stats stats;
-    vbi_render_output out = {.dir = path, .video_path = o->video ? video : NULL, .write_png = true};
+    vbi_render_output out = {.dir = path, .video_path = o->video ? video : NULL, .write_png = true,
+                             .progress = cli_progress_hook(&o->progress)};
     if (!st) st = vbi_render_frames(r, tr, &out, &stats, err, errsz);
+    cli_progress_end(&o->progress); /* before the summary lines */
     if (!st && !a->quiet) {
         printf("%s: %ld frames %dx%d (%s, %s) in %.2f s, %.1f frames/s\n", c->title, stats.frames,
                c->render.width, c->render.height, vbi_renderer_backend(r),
@@ -112,10 +116,12 @@ int cmd_render(int argc, char **argv)
     vbi_case c;
     vbi_model m = {0};
     vbi_render_track *tr = NULL;
+    cli_progress_init(&o.progress, "vbi render", args.quiet);
     vbi_status st = cli_load_case(&args, &c, err, sizeof err);
     if (!st) st = vbi_model_init(&m, &c, err, sizeof err);
     if (!st) st = simulate(&c, &m, &tr, &o, err, sizeof err);
     if (!st) st = render(&c, &m, tr, &args, &o, err, sizeof err);
+    cli_progress_end(&o.progress);
     vbi_render_track_free(tr);
     vbi_model_free(&m);
     if (st) {

@@ -90,7 +90,11 @@ int cmd_report(int argc, char **argv)
     o.n_sets = a.n_sets;
     vbi_report_stats s;
     char err[VBI_ERRMSG_SIZE];
+    cli_progress progress;
+    cli_progress_init(&progress, "vbi report", a.quiet);
+    o.progress = cli_progress_hook(&progress);
     vbi_status st = vbi_report_write(a.path, a.out, &o, &s, err, sizeof err);
+    cli_progress_end(&progress);
     if (st) {
         fprintf(stderr, "vbi report: %s\n", err);
         return cli_exit_code(st);

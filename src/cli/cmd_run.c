@@ -78,8 +78,12 @@ int cmd_run(int argc, char **argv)
     if (st == VBI_OK) st = vbi_wheels_open(&files.wheels, wheels_path, &m, err, sizeof err);
     vbi_run_result result;
     if (st == VBI_OK) {
+        cli_progress progress;
+        cli_progress_init(&progress, "vbi run", args.quiet);
         vbi_sampler rows = {.t0 = 0.0, .step = c.output.step, .fn = write_rows, .user = &files};
+        cli_progress_wrap(&progress, &rows, m.t_end);
         st = vbi_simulate_case(&c, &m, &rows, 1, &result, err, sizeof err);
+        cli_progress_end(&progress);
     }
     /* close both whatever happened; keep the first error */
     char close_err[VBI_ERRMSG_SIZE];

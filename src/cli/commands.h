@@ -4,6 +4,8 @@
 #define VBI_CLI_COMMANDS_H
 
 #include "vbi/case.h"
+#include "vbi/progress.h"
+#include "vbi/solver.h"
 
 #define CLI_MAX_SETS 256
 
@@ -30,6 +32,25 @@ vbi_status cli_load_case(const cli_case_args *a, vbi_case *c, char *err, size_t 
 
 /* Exit status for a library status: input 1, solver 2, anything else 3. */
 int cli_exit_code(vbi_status st);
+
+/* Progress of a long command on stderr (cli_progress.c): shown only on a
+ * terminal, without --quiet, once the command has run a second. */
+typedef struct cli_progress {
+    const char *cmd;
+    bool on, shown;
+    double start, last, t_end;
+    int width;
+    vbi_sampler inner; /* the sampler cli_progress_wrap rides on */
+} cli_progress;
+
+void cli_progress_init(cli_progress *p, const char *cmd, bool quiet);
+/* For the library's vbi_progress fields. */
+vbi_progress cli_progress_hook(cli_progress *p);
+/* Makes sampler s also show the simulated time of t_end (s keeps its
+ * times and its own callback). */
+void cli_progress_wrap(cli_progress *p, vbi_sampler *s, double t_end);
+/* Ends the line, if one was shown, before anything else is printed. */
+void cli_progress_end(cli_progress *p);
 
 int cmd_run(int argc, char **argv);
 int cmd_keys(int argc, char **argv);

@@ -312,6 +312,7 @@ static vbi_status render_all(vbi_renderer *r, const vbi_render_track *tr, const 
         stats->draw += t3 - t2;
         stats->video += t4 - t3;
         stats->frames++;
+        vbi_progress_tell(&out->progress, "frames", (double)(i + 1), (double)n);
     }
     return VBI_OK;
 }

@@ -394,6 +394,7 @@ static vbi_status make_animations(report_work *w, const vbi_report_options *o, v
     vbi_status st = VBI_OK;
     for (int i = 0; i < w->n && !st; i++) {
         if (!w->studies[i].base.report.animate) continue;
+        vbi_progress_tell(&o->progress, "animation of", i + 1, w->n);
         /* a study animates the crossing of its first value, a plain case itself */
         st = report_animation_make(&w->studies[i], o->threads, &w->animations[i], err, errsz);
         if (st) {
@@ -446,14 +447,16 @@ static vbi_status build(report_work *w, const char *input, const char *build_dir
                         vbi_report_stats *stats, char *err, size_t errsz)
 {
     double t0 = vbi_wall_seconds();
+    vbi_progress_tell(&o->progress, "simulating", 0, stats->runs);
     vbi_status st = w->n > 0 ? vbi_study_run_all(w->studies, w->n, o->threads, err, errsz) : VBI_OK;
     for (int i = 0; i < w->n_sweeps && !st; i++) {
-        st = report_sweep_run(&w->sweeps[i], build_dir, o->threads, err, errsz);
+        st = report_sweep_run(&w->sweeps[i], build_dir, o->threads, &o->progress, err, errsz);
         stats->runs += (int)w->sweeps[i].rows;
     }
     double t1 = vbi_wall_seconds();
     stats->seconds_simulate = t1 - t0;
     if (!st) st = write_data(w, build_dir, err, errsz);
+    vbi_progress_tell(&o->progress, "figures", 0, 0);
     if (!st)
         st = draw_figures(w->studies, w->n, w->sweeps, w->n_sweeps, build_dir, w->figures, w->extras, stats, err,
                           errsz);

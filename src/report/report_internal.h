@@ -182,7 +182,8 @@ vbi_status report_sweep_open(report_sweep *s, const char *path, const char *cons
 
 /* Runs a case file's sweep into build/sweeps/<id> and reads its sweep.csv;
  * nothing to do for a folder. */
-vbi_status report_sweep_run(report_sweep *s, const char *build, int threads, char *err, size_t errsz);
+vbi_status report_sweep_run(report_sweep *s, const char *build, int threads, const vbi_progress *progress,
+                            char *err, size_t errsz);
 
 /* Draws the sweep's figures into build/figures and copies its CSV to build/data. */
 vbi_status report_sweep_draw(vbi_figure_renderer *fr, report_sweep *s, const char *build, char *err,

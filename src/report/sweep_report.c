@@ -318,13 +318,22 @@ vbi_status report_sweep_open(report_sweep *s, const char *path, const char *cons
     return st;
 }
 
-vbi_status report_sweep_run(report_sweep *s, const char *build, int threads, char *err, size_t errsz)
+static void tell_sweep(void *user, long done, long total, long computed, double elapsed)
+{
+    (void)computed;
+    (void)elapsed;
+    vbi_progress_tell(user, "sweep runs", (double)done, (double)total);
+}
+
+vbi_status report_sweep_run(report_sweep *s, const char *build, int threads, const vbi_progress *progress,
+                            char *err, size_t errsz)
 {
     if (!s->def) return VBI_OK;
     char dir[VBI_PATH_SIZE + 64];
     snprintf(dir, sizeof dir, "%s/sweeps/%s", build, s->id);
     vbi_status st = vbi_make_dirs(dir, err, errsz);
-    vbi_sweep_options o = {.threads = threads};
+    vbi_sweep_options o = {.threads = threads, .progress = progress && progress->fn ? tell_sweep : NULL,
+                           .progress_user = (void *)progress};
     vbi_sweep_stats stats;
     if (!st) st = vbi_sweep_execute(s->def, dir, &o, &stats, err, errsz);
     if (!st && !stats.complete) st = vbi_fail(err, errsz, VBI_ERR_IO, "%s: the sweep did not complete", s->source);

@@ -1,0 +1,68 @@
+/* Progress on the terminal for runs longer than a second: one line on
+ * stderr redrawn with \r at most ten times a second, finished by a newline;
+ * nothing when stderr is not a terminal (a log, a pipe) or with --quiet.
+ * The library only reports how far it is (vbi/progress.h). */
+#include <stdio.h>
+#include <unistd.h>
+
+#include "cli/commands.h"
+#include "vbi/clock.h"
+
+enum { LINE = 72 };
+
+void cli_progress_init(cli_progress *p, const char *cmd, bool quiet)
+{
+    *p = (cli_progress){.cmd = cmd, .on = !quiet && isatty(STDERR_FILENO), .start = vbi_wall_seconds()};
+    p->last = p->start - 1;
+}
+
+static void show(void *user, const char *stage, double done, double total)
+{
+    cli_progress *p = user;
+    double now = vbi_wall_seconds();
+    /* a short run stays silent; a long one redraws ten times a second */
+    bool last = total > 0 && done >= total;
+    if (!p->on || now - p->start < 1.0 || (now - p->last < 0.1 && !(last && p->shown))) return;
+    p->last = now;
+    int n;
+    if (total > 0)
+        n = fprintf(stderr, "\r%s: %s %.4g/%.4g (%.0f %%), %.0f s", p->cmd, stage, done, total,
+                    100 * done / total, now - p->start);
+    else
+        n = fprintf(stderr, "\r%s: %s, %.0f s", p->cmd, stage, now - p->start);
+    /* blank what a longer line before left */
+    for (; n < p->width; n++) fputc(' ', stderr);
+    p->width = n < LINE ? n : LINE;
+    fflush(stderr);
+    p->shown = true;
+}
+
+vbi_progress cli_progress_hook(cli_progress *p)
+{
+    return (vbi_progress){show, p};
+}
+
+static int on_sample(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    cli_progress *p = user;
+    int rc = p->inner.fn(p->inner.user, s, msg, msgsz);
+    show(p, "simulating t =", s->t, p->t_end);
+    return rc;
+}
+
+void cli_progress_wrap(cli_progress *p, vbi_sampler *s, double t_end)
+{
+    /* riding on a sampler the command has anyway: a sampler of its own
+     * would make the solver interpolate at times of its own, which costs
+     * right-hand-side evaluations that summary.json counts */
+    p->t_end = t_end;
+    p->inner = *s;
+    s->fn = on_sample;
+    s->user = p;
+}
+
+void cli_progress_end(cli_progress *p)
+{
+    if (p->shown) fputc('\n', stderr);
+    p->shown = false;
+}
