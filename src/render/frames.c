@@ -64,6 +64,7 @@ static vbi_status draw_frame(void *user, long i, char *err, size_t errsz)
     j->stats->draw += t1 - t0;
     j->stats->video += t2 - t1;
     if (!st) j->stats->frames++;
+    if (!st) vbi_progress_tell(&j->out->progress, "frames", (double)(i + 1), (double)vbi_render_track_frames(j->tr));
     j->produced_at = t2;
     return st;
 }
