@@ -106,6 +106,8 @@ expect 1 "road.dz" "<= 1 m" -- $good --set road.profile=step --set road.dz=1e300
 expect 1 "no_such_road.csv" -- $good --set road.profile=file --set "road.file=$work/no_such_road.csv"
 expect 1 "case.ini:3" "vehicle.far.front_start" "beyond the span" -- "$(case_file '[vehicle.far]' 'v0 = 10' 'front_start = 500')"
 expect 1 "road.start" "span" -- $good --set road.profile=sine --set road.start=150
+expect 1 "case.ini:5" "render.follow = 'north'" "auto or one of east, west" -- "$(case_file '[vehicle.east]' '[vehicle.west]' 'direction = -x' '[render]' 'follow = north')"
+expect 1 "render.vehicle_exaggeration" "> 0" -- $good --set render.vehicle_exaggeration=0
 # a failing run into a folder of an earlier good run leaves none of its files
 "$vbi" run $good -o "$work/again" -q
 "$vbi" run $good -o "$work/again" --set solver.max_steps=10 2>/dev/null
