@@ -462,7 +462,7 @@ static void sweep_definition(FILE *f, const report_sweep *s)
         fputs("</td></tr>\n", f);
     }
     fprintf(f, "</table></div>\n<p data-sweep-runs=\"%ld\" data-sweep-failed=\"%ld\">%ld runs, %ld failed "
-               "(grey cells in the map). Worst case: <b class=\"worst\">", s->rows, s->failed, s->rows, s->failed);
+               "(grey cells in the map, with the runs whose DAF is n/a). Worst case: <b class=\"worst\">", s->rows, s->failed, s->rows, s->failed);
     esc(f, s->worst_label);
     fprintf(f, "</b> (run %ld).", s->grid.worst_run);
     if (s->grid.folded_keys > 0)
@@ -470,6 +470,51 @@ static void sweep_definition(FILE *f, const report_sweep *s)
                    "over %s.", s->grid.folded_keys, s->grid.folded_keys > 1 ? "s" : "", report_key_name(s->grid.key_x),
                 report_key_name(s->grid.key_y), s->grid.folded_keys > 1 ? "them" : "it");
     fputs("</p>\n", f);
+}
+
+/* What the map leaves out and where its maximum sits: grey cells have no
+ * DAF (a failed run, or one whose DAF means nothing because it stops before
+ * the static peak position), and a maximum on the grid's edge or beside a
+ * grey cell may lie beyond what the sweep shows. */
+static void sweep_map_notes(FILE *f, const report_sweep *s)
+{
+    const vbi_sweep_grid *g = &s->grid;
+    long masked = 0;
+    for (long k = 0; k < (long)g->nx * g->ny; k++) masked += !isfinite(g->daf[k]);
+    fprintf(f, " <span data-masked=\"%ld\">", masked);
+    if (masked > 0 && s->failed > 0)
+        fprintf(f, "%ld grey cell%s without a DAF: %ld run%s failed, the rest stop before the static peak position, "
+                   "where a DAF means nothing (sweep.csv: daf nan).", masked, masked == 1 ? "" : "s", s->failed,
+                s->failed == 1 ? "" : "s");
+    else if (masked > 0)
+        fprintf(f, "%ld grey cell%s without a DAF: %s before the static peak position, where a DAF means "
+                   "nothing (sweep.csv: daf nan).", masked, masked == 1 ? "" : "s",
+                masked == 1 ? "its run stops" : "their runs stop");
+    if (g->worst_run >= 0) {
+        int ix = g->worst_ix, iy = g->worst_iy;
+        bool edge_x = g->nx > 1 && (ix == 0 || ix == g->nx - 1);
+        bool edge_y = g->ny > 1 && (iy == 0 || iy == g->ny - 1);
+        if (edge_x || edge_y) fputs(" The largest DAF lies on the grid's edge, at ", f);
+        if (edge_x) {
+            fputs(ix == 0 ? "the smallest " : "the largest ", f);
+            esc(f, report_key_name(g->key_x));
+        }
+        if (edge_y) {
+            fputs(edge_x ? " and " : "", f);
+            fputs(iy == 0 ? "the smallest " : "the largest ", f);
+            esc(f, report_key_name(g->key_y));
+        }
+        if (edge_x || edge_y) fputs(": the maximum may lie beyond the swept range.", f);
+        bool beside = false;
+        for (int dy = -1; dy <= 1; dy++)
+            for (int dx = -1; dx <= 1; dx++) {
+                int jx = ix + dx, jy = iy + dy;
+                if ((dx || dy) && jx >= 0 && jx < g->nx && jy >= 0 && jy < g->ny)
+                    beside |= !isfinite(g->daf[(long)jy * g->nx + jx]);
+            }
+        if (beside) fputs(" It borders grey cells: the maximum of the runs with a DAF lies at their edge.", f);
+    }
+    fputs("</span>", f);
 }
 
 /* The rows of the largest DAFs, every column of the CSV. */
@@ -517,6 +562,7 @@ static void sweeps(FILE *f, const report_doc *d)
             fputs(" and ", f);
             esc(f, s->grid.key_y);
             fputs(", one cell per run, in viridis; the ring marks the worst case.", f);
+            sweep_map_notes(f, s);
             svg_link(f, s->map_file);
             fputs("</figcaption></figure>\n", f);
         }
@@ -702,7 +748,7 @@ static void method(FILE *f, const report_doc *d)
     if (d->n_sweeps > 0)
         fputs("<li>A sweep's DAF map gives each run a cell centred on its values, coloured by viridis "
               "(perceptually uniform, colour-blind safe, legible in grey) over the range of the sweep's DAFs; "
-              "grey cells are runs that failed. The ring marks the largest DAF. The curves of DAF against speed "
+              "grey cells have no DAF: runs that failed, or that stop before the static peak position (DAF n/a). The ring marks the largest DAF. The curves of DAF against speed "
               "are rows of the map; a failed run is left out of its curve.</li>\n", f);
     fputs("<li>This file opens on its own: its images, style and script are inline. Only the links to the data "
           "CSVs and the SVG figures point outside it, to the <code>data/</code> and <code>figures/</code> folders "

@@ -113,3 +113,15 @@ endforeach()
 file(WRITE ${OUT}/bad/scatter/sweep.csv "${csv}")
 expect_failure(${OUT}/bad/scatter ${OUT}/x6 "scatter/sweep.csv"
                "sweep.csv is not a grid over motion.v0 and motion.a: 50 x 50 cells for 50 rows")
+
+# Runs that stop before the static peak position have no DAF: their cells are
+# masked (grey) and counted though no run failed; the maximum's place is named.
+run_ok(${VBI} report ${SRC}/sweeps/braking.ini -o ${OUT}/braking --quiet)
+file(READ ${OUT}/braking/report.html html)
+foreach(s "data-sweep-failed=\"0\"" "<span data-masked=\"2\">2 grey cells without a DAF: their runs stop before"
+          "The largest DAF lies on the grid's edge, at the largest v0 and the largest a")
+  string(FIND "${html}" "${s}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "the braking sweep's report lacks ${s}")
+  endif()
+endforeach()
