@@ -18,7 +18,7 @@ static int parse_double(const char *text, double *out, const char **why)
 {
     char *end;
     errno = 0;
-    double v = vbi_strtod_decimal(text, &end);
+    double v = strtod_decimal(text, &end);
     if (end == text) return -1;
     if (errno == ERANGE) { /* a number, just not one a double holds well */
         *why = fabs(v) <= DBL_MIN ? "too small for a double (a nonzero |x| >= 2.3e-308)"

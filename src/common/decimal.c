@@ -6,7 +6,7 @@
 
 #include "common/decimal.h"
 
-double vbi_strtod_decimal(const char *s, char **end)
+double strtod_decimal(const char *s, char **end)
 {
     double v = strtod(s, end);
     for (const char *p = s; p < *end; p++)

@@ -6,6 +6,6 @@
  * after blanks): hexadecimal, "inf" and "nan" are not numbers here, so
  * *end is left at s for them as for any text that is no number. end must
  * not be NULL. */
-double vbi_strtod_decimal(const char *s, char **end);
+double strtod_decimal(const char *s, char **end);
 
 #endif

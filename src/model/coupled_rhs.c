@@ -60,7 +60,7 @@ static void vehicle_wheels(const vbi_model *restrict m, const vbi_segment *restr
     double xi, speed;
     /* the segment's phase: its formulas hold even a rounding error past its
      * end, so each step stays smooth */
-    vbi_motion_phase_state(p, t, &xi, &speed);
+    motion_phase_state(p, t, &xi, &speed);
     const double dir = veh->direction, x_front = dir * xi, velocity = dir * speed;
     const double accel = p->a;
 

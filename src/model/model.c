@@ -139,7 +139,7 @@ static void build_motion(vbi_model_vehicle *veh, const vbi_motion *mo, double be
     along.front_start = veh->direction * mo->front_start;
     if (mo->profile == VBI_PROFILE_POSITION_SPEED)
         for (int k = 0; k < mo->n_points; k++) along.point_first[k] *= veh->direction;
-    vbi_motion_build(veh, &along);
+    motion_build(veh, &along);
     /* a convoy moves as one: the same travel, started further back */
     for (int i = 0; i < veh->n_phases; i++) veh->phase[i].x0 -= behind;
 }
@@ -232,7 +232,7 @@ static double wheel_time_at(const vbi_model *m, int w, double x)
 {
     const vbi_wheel *wh = &m->wheel[w];
     const vbi_model_vehicle *veh = &m->vehicle[wh->vehicle];
-    return vbi_time_to_reach(veh, veh->direction * x + wh->offset);
+    return time_to_reach(veh, veh->direction * x + wh->offset);
 }
 
 /* Events closer than this (relative to 1 s or to t) are one: a segment of a
@@ -510,6 +510,6 @@ vbi_segment vbi_model_segment(const vbi_model *m, double t0, double t1)
         seg.road_piece[w] = (signed char)vbi_road_piece(&m->road, x);
     }
     for (int v = 0; v < m->n_vehicles; v++)
-        seg.phase[v] = (short)vbi_motion_phase_at(&m->vehicle[v], mid);
+        seg.phase[v] = (short)motion_phase_at(&m->vehicle[v], mid);
     return seg;
 }

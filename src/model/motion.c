@@ -15,7 +15,7 @@ static double phase_end(const vbi_model_vehicle *v, int i)
     return i + 1 < v->n_phases ? v->phase[i + 1].t0 : INFINITY;
 }
 
-int vbi_motion_phase_at(const vbi_model_vehicle *v, double t)
+int motion_phase_at(const vbi_model_vehicle *v, double t)
 {
     int i = 0;
     while (i + 1 < v->n_phases && v->phase[i + 1].t0 <= t) i++;
@@ -26,9 +26,9 @@ void vbi_vehicle_motion_at(const vbi_model *m, int v, double t, double *x_front,
                            double *accel)
 {
     const vbi_model_vehicle *veh = &m->vehicle[v];
-    const vbi_motion_phase *p = &veh->phase[vbi_motion_phase_at(veh, t)];
+    const vbi_motion_phase *p = &veh->phase[motion_phase_at(veh, t)];
     double xi;
-    vbi_motion_phase_state(p, t, &xi, speed);
+    motion_phase_state(p, t, &xi, speed);
     *x_front = veh->direction * xi;
     *accel = p->a;
 }
@@ -46,10 +46,10 @@ vbi_kinematics vbi_model_kinematics(const vbi_model *m, double t)
 {
     vbi_kinematics k;
     const vbi_model_vehicle *lead = &m->vehicle[0];
-    const vbi_motion_phase *p = &lead->phase[vbi_motion_phase_at(lead, t)];
+    const vbi_motion_phase *p = &lead->phase[motion_phase_at(lead, t)];
     const vbi_lead_axles axles = vbi_model_lead_axles(m);
     double xi;
-    vbi_motion_phase_state(p, t, &xi, &k.v);
+    motion_phase_state(p, t, &xi, &k.v);
     k.a = p->a;
     k.stopped = phase_stopped(p);
     for (int i = 0; i < VBI_AXLES; i++)
@@ -68,7 +68,7 @@ static double time_to_cover(double v, double a, double d)
     return root > 0.0 ? 2.0 * d / root : INFINITY;
 }
 
-double vbi_time_to_reach(const vbi_model_vehicle *v, double target)
+double time_to_reach(const vbi_model_vehicle *v, double target)
 {
     if (target <= v->phase[0].x0) return 0.0;
     for (int i = 0; i < v->n_phases; i++) {
@@ -108,7 +108,7 @@ static void accelerate_until(vbi_model_vehicle *veh, double t0, double x0, doubl
         *v = 0.0;
         return;
     }
-    if (isfinite(t1)) vbi_motion_phase_state(&veh->phase[veh->n_phases - 1], t1, x, v);
+    if (isfinite(t1)) motion_phase_state(&veh->phase[veh->n_phases - 1], t1, x, v);
 }
 
 static void uniform_phases(vbi_model_vehicle *veh, const vbi_motion *mo)
@@ -157,7 +157,7 @@ static void position_speed_phases(vbi_model_vehicle *veh, const vbi_motion *mo)
     add_phase(veh, t, x, v, 0.0);
 }
 
-void vbi_motion_build(vbi_model_vehicle *veh, const vbi_motion *mo)
+void motion_build(vbi_model_vehicle *veh, const vbi_motion *mo)
 {
     veh->n_phases = 0;
     switch (mo->profile) {

@@ -6,14 +6,14 @@
 
 /* Builds vehicle v's phases (and t_stop) from a motion whose positions are
  * already along its direction of travel (xi = direction * x). */
-void vbi_motion_build(vbi_model_vehicle *v, const vbi_motion *mo);
+void motion_build(vbi_model_vehicle *v, const vbi_motion *mo);
 
 /* Index of the phase of v in force at time t. */
-int vbi_motion_phase_at(const vbi_model_vehicle *v, double t);
+int motion_phase_at(const vbi_model_vehicle *v, double t);
 
 /* Front-wheel travel xi and speed at time t within phase p (inline: the
  * right-hand side asks it for every vehicle at every stage). */
-static inline void vbi_motion_phase_state(const vbi_motion_phase *p, double t, double *xi,
+static inline void motion_phase_state(const vbi_motion_phase *p, double t, double *xi,
                                           double *speed)
 {
     double tau = t - p->t0;
@@ -23,6 +23,6 @@ static inline void vbi_motion_phase_state(const vbi_motion_phase *p, double t, d
 
 /* Time at which v's front wheel has travelled to xi (0 if it starts past it),
  * or INFINITY if it never does. */
-double vbi_time_to_reach(const vbi_model_vehicle *v, double xi);
+double time_to_reach(const vbi_model_vehicle *v, double xi);
 
 #endif

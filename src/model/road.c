@@ -313,7 +313,7 @@ static int field_length(const char *p)
 static bool read_number(const char **p, double *v)
 {
     char *end;
-    *v = vbi_strtod_decimal(*p, &end);
+    *v = strtod_decimal(*p, &end);
     if (end == *p) return false;
     *p = end;
     return true;

@@ -528,7 +528,7 @@ static void sweep_worst_table(FILE *f, const report_sweep *s)
         fputs("<tr>", f);
         for (int i = 0; sweep_field(s->worst[r], i, field, sizeof field); i++) {
             char *end;
-            double v = vbi_strtod_decimal(field, &end);
+            double v = strtod_decimal(field, &end);
             bool number = end != field && *end == '\0';
             /* numbers right-aligned, to 6 digits, with a true minus; the rest as text */
             fputs(number ? "<td class=\"n\">" : "<td>", f);

@@ -50,7 +50,7 @@ void html_num(FILE *f, const char *fmt, double v)
 void html_value(FILE *f, const char *text)
 {
     char *end;
-    double v = vbi_strtod_decimal(text, &end);
+    double v = strtod_decimal(text, &end);
     if (end == text || *end != '\0' || !isfinite(v)) { html_esc(f, text); return; }
     /* large and small magnitudes in exponent form (EI 1.72e11), the rest as written */
     double a = fabs(v);

@@ -156,7 +156,7 @@ static bool number(const char *s, double *v)
 {
     char *end;
     errno = 0;
-    *v = vbi_strtod_decimal(s, &end);
+    *v = strtod_decimal(s, &end);
     return end != s && *end == '\0' && isfinite(*v) && errno != ERANGE;
 }
 

@@ -178,7 +178,7 @@ static vbi_status scan_row(report_sweep *s, const char *line, int n_fields, cons
                         "truncated sweep.csv)", s->csv, row, sweep_field_count(line), n_fields);
     for (int k = 0; k < s->n_keys; k++) {
         sweep_field(line, cols[k], field, sizeof field);
-        double v = vbi_strtod_decimal(field, &end);
+        double v = strtod_decimal(field, &end);
         if (end == field || *end || !isfinite(v))
             return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s line %ld: %s = '%s' is not a number", s->csv, row,
                             s->keys[k], field);
@@ -188,7 +188,7 @@ static vbi_status scan_row(report_sweep *s, const char *line, int n_fields, cons
     bool ok = strcmp(field, "ok") == 0;
     s->failed += !ok;
     sweep_field(line, daf_col, field, sizeof field);
-    double daf = vbi_strtod_decimal(field, &end);
+    double daf = strtod_decimal(field, &end);
     if (ok && end != field && isfinite(daf) && !keep_worst(s, line, daf))
         return vbi_fail(err, errsz, VBI_ERR_MEMORY, "out of memory");
     s->rows++;

@@ -120,7 +120,7 @@ static void inverse(N_Vector x, N_Vector z)
     for (sunindextype i = 0; i < n; i++) zd[i] = 1.0 / xd[i];
 }
 
-void vbi_use_fast_vector_kernels(N_Vector v)
+void use_fast_vector_kernels(N_Vector v)
 {
     v->ops->nvabs = absolute;
     v->ops->nvaddconst = add_constant;

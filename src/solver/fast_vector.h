@@ -5,6 +5,6 @@
 #include <nvector/nvector_serial.h>
 
 /* Replaces the hot operations of v's table; clones made later inherit them. */
-void vbi_use_fast_vector_kernels(N_Vector v);
+void use_fast_vector_kernels(N_Vector v);
 
 #endif

@@ -241,7 +241,7 @@ static vbi_status prepare(run_data *run, const vbi_model *m, vbi_method method,
     run->y = N_VNew_Serial(run->n, run->ctx);
     if (run->y) {
         N_VEnableFusedOps_Serial(run->y, SUNTRUE);
-        vbi_use_fast_vector_kernels(run->y);
+        use_fast_vector_kernels(run->y);
     }
     run->y_interp = N_VClone(run->y);
     run->f_zero = N_VClone(run->y);

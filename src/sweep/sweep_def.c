@@ -43,7 +43,7 @@ static bool parse_number(const char *text, size_t n, double *v)
     char buf[64], *end;
     if (!trimmed(text, n, buf, sizeof buf) || buf[0] == '\0') return false;
     errno = 0;
-    *v = vbi_strtod_decimal(buf, &end);
+    *v = strtod_decimal(buf, &end);
     return end != buf && *end == '\0' && errno == 0 && isfinite(*v);
 }
 

@@ -76,7 +76,7 @@ static bool number_field(const char *line, int col, double *v)
     char field[128], *end;
     if (col < 0) { *v = 0.0; return true; }
     if (!sweep_field(line, col, field, sizeof field)) return false;
-    *v = vbi_strtod_decimal(field, &end);
+    *v = strtod_decimal(field, &end);
     return end != field && *end == '\0' && isfinite(*v);
 }
 

@@ -123,7 +123,7 @@ void sweep_stats_from(vbi_sweep_stats *st, const sweep_tracker *t)
 static cJSON *value_item(const char *text)
 {
     char *end;
-    double v = vbi_strtod_decimal(text, &end);
+    double v = strtod_decimal(text, &end);
     if (*text && *end == '\0' && isfinite(v)) return cJSON_CreateNumber(v);
     return cJSON_CreateString(text);
 }

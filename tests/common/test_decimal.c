@@ -1,4 +1,4 @@
-/* vbi_strtod_decimal: decimal notation only, strtod's end pointer otherwise. */
+/* strtod_decimal: decimal notation only, strtod's end pointer otherwise. */
 #include <math.h>
 #include <string.h>
 
@@ -9,7 +9,7 @@
 static void reads(const char *s, double want, size_t used)
 {
     char *end;
-    double v = vbi_strtod_decimal(s, &end);
+    double v = strtod_decimal(s, &end);
     CHECK(v == want && (size_t)(end - s) == used, "'%s': %.17g after %d characters, want %.17g after %zu",
           s, v, (int)(end - s), want, used);
 }
@@ -18,7 +18,7 @@ static void reads(const char *s, double want, size_t used)
 static void refuses(const char *s)
 {
     char *end;
-    double v = vbi_strtod_decimal(s, &end);
+    double v = strtod_decimal(s, &end);
     CHECK(end == s && v == 0.0, "'%s' is no decimal number, read %g after %d characters", s, v, (int)(end - s));
 }
 
