@@ -100,6 +100,8 @@ async function main() {
   const wideBoxes = await p.eval(`Array.from(document.querySelectorAll('table')).filter(t => {
       const box = t.closest('.tablebox'); return !box || box.getBoundingClientRect().right > window.innerWidth + 0.5; }).length`);
   check(wideBoxes === 0, 'at 400 px every table sits in a box no wider than the screen', wideBoxes + ' outside');
+  const figureWidth = await p.eval(`Math.min.apply(null, Array.from(document.querySelectorAll('figure img')).map(i => i.getBoundingClientRect().width))`);
+  check(figureWidth >= 700, 'at 400 px figures keep a readable size (scrolling in their box)', 'narrowest ' + figureWidth + ' px');
   await p.close();
 
   /* desktops: the summary is in the first screen */
