@@ -27,6 +27,17 @@ if(VBI_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+# libFuzzer harnesses (tests/fuzz): clang only; the library is built with coverage and
+# ASan/UBSan so the harnesses see inside it. Build apart: -B build-fuzz -DCMAKE_C_COMPILER=clang.
+option(VBI_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang)" OFF)
+if(VBI_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VBI_FUZZ needs clang (-DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_definitions(_DEFAULT_SOURCE)
 
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode cvode nvecserial sunmatrixdense sunlinsoldense)

@@ -13,6 +13,10 @@ foreach(dir model common regress render report visual sweep)
   endif()
 endforeach()
 
+if(VBI_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 vbi_test(test_moving_force)
 vbi_test(test_crossing)
 vbi_test(test_daf)
