@@ -93,6 +93,9 @@ printf '\0' | dd of="$work/sh1nul/sweep.csv" bs=1 seek=$(( $(head -1 "$work/sh1n
 expect_run 1 "sweep.csv:2" "NUL" -- sweep-merge "$work/sh0" "$work/sh1nul" -o "$work/o2e"
 expect_run 0 -- sweep-merge "$work/sh0" "$work/sh1" -o "$work/o2f"
 
+printf 'x,z\n0,0\n10,0.001\n20,0\0tail' >"$work/road_last.csv"
+expect_run 1 "road_last.csv:4" "NUL" -- run $good -o "$work/o2g" -q --set road.profile=file --set "road.file=$work/road_last.csv"
+
 # ---- 3. a folder, FIFO or device where a file is meant -----------------------
 mkdir -p "$work/d.ini"
 expect_run 1 "d.ini" "folder" -- run "$work/d.ini" -o "$work/o3a" -q
@@ -101,6 +104,8 @@ mkfifo "$work/fifo.ini"
 expect_run 1 "fifo.ini" "FIFO" -- run "$work/fifo.ini" -o "$work/o3c" -q
 printf '[motion]\nt_end = 0.3\n[report]\nreference = /dev/zero\n' >"$work/ref/z.ini"
 expect_run 1 "/dev/zero" "device" -- report "$work/ref/z.ini" -o "$work/o3d" -q
+mkfifo "$work/road.fifo"
+expect_run 1 "road.fifo" "FIFO" -- run $good -o "$work/o3f" -q --set road.profile=file --set "road.file=$work/road.fifo"
 mkdir -p "$work/sh0dir"; cp -r "$work/sh0/." "$work/sh0dir/"; rm "$work/sh0dir/sweep.csv"; mkdir "$work/sh0dir/sweep.csv"
 expect_run 1 "sweep.csv" "folder" -- sweep-merge "$work/sh0dir" "$work/sh1" -o "$work/o3e"
 

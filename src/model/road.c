@@ -12,6 +12,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "vbi/io.h"
 #include "vbi/road.h"
 #include "common/decimal.h"
 
@@ -395,31 +396,28 @@ static vbi_status read_line(profile_reader *rd, const char *text)
  * than split. */
 static vbi_status read_lines(profile_reader *rd, FILE *f)
 {
-    char buf[LINE_SIZE];
+    char buf[LINE_SIZE + 1]; /* a line of LINE_SIZE - 1 characters and its newline */
     double bytes = 0.0;
-    while (fgets(buf, sizeof buf, f)) {
+    long got;
+    while ((got = vbi_input_line(f, buf, sizeof buf)) != 0) {
         if (rd->line == INT_MAX) return bad_line(rd, "too many lines (" ALLOWED ")");
         rd->line++;
-        size_t len = strlen(buf);
+        /* vbi_input_line finds a NUL on any line, the last without a newline too */
+        if (got == VBI_LINE_NUL) return bad_line(rd, "a NUL byte in the line (a text CSV: " ALLOWED ")");
+        if (got == VBI_LINE_ERROR) return bad_line(rd, "cannot read the line");
+        if (got == VBI_LINE_TOO_LONG)
+            return bad_line(rd, "longer than %d characters (" ALLOWED ")", LINE_SIZE - 1);
+        size_t len = (size_t)got;
         /* a pipe or device has no size to check first: count what it gives */
         bytes += (double)len + 1.0;
         if (bytes > MAX_FILE_BYTES)
             return bad_line(rd, "more than %.0f bytes (at most %d points)", MAX_FILE_BYTES,
                             VBI_ROAD_MAX_POINTS);
-        /* fgets stops at a newline or a full buffer: a shorter string means a NUL inside */
-        if (len + 1 < sizeof buf && (len == 0 || buf[len - 1] != '\n') && !feof(f))
-            return bad_line(rd, "a NUL byte in the line (a text CSV: " ALLOWED ")");
         if (rd->line == 1 && strncmp(buf, "\xEF\xBB\xBF", 3) == 0) { /* a UTF-8 byte-order mark */
             memmove(buf, buf + 3, len - 2);
             len -= 3;
         }
-        if (len > 0 && buf[len - 1] == '\n')
-            buf[--len] = '\0';
-        else if (len == sizeof buf - 1) {
-            int c = getc(f);
-            if (c != EOF && c != '\n')
-                return bad_line(rd, "longer than %d characters (" ALLOWED ")", LINE_SIZE - 1);
-        }
+        if (len > 0 && buf[len - 1] == '\n') buf[--len] = '\0';
         if (len > 0 && buf[len - 1] == '\r') buf[--len] = '\0';
         vbi_status st = read_line(rd, buf);
         if (st) return st;
@@ -497,8 +495,9 @@ static void pchip_slopes(const double *x, const double *z, int n, double *m)
 static vbi_status read_profile_file(vbi_road *r, const char *path, char *err, size_t errsz)
 {
     if (path[0] == '\0') return vbi_fail(err, errsz, VBI_ERR_INPUT, "road.file must be set");
-    FILE *f = fopen(path, "r");
-    if (!f) return vbi_fail(err, errsz, VBI_ERR_INPUT, "%s: cannot open the road.file: %s", path, strerror(errno));
+    FILE *f; /* a regular file only: a FIFO or device is refused, not waited on */
+    vbi_status opened = vbi_input_open(path, "road.file", MAX_FILE_BYTES, &f, err, errsz);
+    if (opened) return opened;
     profile_reader rd = {.path = path, .err = err, .errsz = errsz};
     vbi_status st = check_size(f, path, err, errsz);
     if (!st) st = read_lines(&rd, f);
