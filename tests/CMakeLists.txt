@@ -22,6 +22,7 @@ vbi_test(test_road)
 vbi_test(test_vehicles)
 vbi_test(test_vbi2d)
 vbi_test(test_pool)
+vbi_test(test_status)
 
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:vbi_cli>)
 set_tests_properties(cli_bad_input PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

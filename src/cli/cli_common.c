@@ -61,10 +61,5 @@ vbi_status cli_load_case(const cli_case_args *a, vbi_case *c, char *err, size_t 
 
 int cli_exit_code(vbi_status st)
 {
-    switch (st) {
-    case VBI_OK: return 0;
-    case VBI_ERR_INPUT: return 1;
-    case VBI_ERR_SOLVER: return 2;
-    default: return 3;
-    }
+    return vbi_status_exit_code(st);
 }

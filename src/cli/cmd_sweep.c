@@ -166,7 +166,7 @@ int cmd_sweep(int argc, char **argv)
     }
     char err[VBI_ERRMSG_SIZE];
     vbi_sweep *s = malloc(sizeof *s);
-    if (!s) { fputs("vbi sweep: out of memory\n", stderr); return 3; }
+    if (!s) { fputs("vbi sweep: out of memory\n", stderr); return cli_exit_code(VBI_ERR_MEMORY); }
     vbi_sweep_stats st;
     bool is_root = true;
     vbi_status status = vbi_sweep_load(s, args.case_path, args.sets, args.n_sets, err, sizeof err);
@@ -183,7 +183,7 @@ int cmd_sweep_merge(int argc, char **argv)
     const char *out = NULL;
     const char **dirs = calloc((size_t)argc, sizeof *dirs);
     int n = 0;
-    if (!dirs) return 3;
+    if (!dirs) return cli_exit_code(VBI_ERR_MEMORY);
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             fputs(merge_usage, stdout);
