@@ -1,12 +1,10 @@
 # The off-screen renderer: OSMesa and EGL contexts, embedded shaders, FreeType
-# text, libpng frames (src/image), pthread encoders.
+# text, PNG frames through src/image, encoders on the common pool.
 find_package(PkgConfig REQUIRED)
 # EGL's headers are needed to build; OSMesa's interface is declared in
 # context_osmesa.c, so neither library is needed to build or to start vbi.
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(Freetype REQUIRED)
-find_package(PNG REQUIRED)
-find_package(ZLIB REQUIRED)
 
 # Shaders become a C file in the build tree; editing one reruns the script.
 file(GLOB VBI_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag)
@@ -24,10 +22,9 @@ add_dependencies(vbi vbi_shaders)
 
 target_sources(vbi PRIVATE
   gl_context.c context_osmesa.c context_egl.c shaders.c canvas.c canvas_svg.c text.c plot.c scene.c
-  vehicle.c vehicle_pose.c labels.c track.c renderer.c frames.c figure.c figure_map.c ${VBI_SHADERS_C}
-  ${CMAKE_SOURCE_DIR}/src/image/png_io.c)
+  vehicle.c vehicle_pose.c labels.c track.c renderer.c frames.c figure.c figure_map.c ${VBI_SHADERS_C})
 # Both libraries are loaded with dlopen
 # when a context is made (src/render/context_*.c), so commands that draw
 # nothing start without Mesa and LLVM, and either library may be missing.
 target_include_directories(vbi PRIVATE ${EGL_INCLUDE_DIRS})
-target_link_libraries(vbi PUBLIC Freetype::Freetype PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_link_libraries(vbi PUBLIC Freetype::Freetype ${CMAKE_DL_LIBS})
