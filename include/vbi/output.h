@@ -38,4 +38,18 @@ int vbi_wheels_row(void *user, const vbi_sample *s, char *msg, size_t msgsz);
 vbi_status vbi_summary_write(const char *path, const vbi_case *c, const vbi_model *m,
                              const vbi_run_result *r, char *err, size_t errsz);
 
+/* vbi run's workflow for a validated case c: builds its model, simulates it
+ * and writes DIR/history.csv, DIR/wheels.csv (one row per output.step) and
+ * DIR/summary.json, making DIR if needed. Each file is written as .partial
+ * and renamed when complete, and the three stand or fall together: on any
+ * failure none is left in DIR, not even an earlier run's. result (may be
+ * NULL) gets the run's numbers; model (may be NULL) keeps the model on
+ * success, for the caller to read and free with vbi_model_free. */
+vbi_status vbi_run_write(const vbi_case *c, const char *dir, vbi_model *model, vbi_run_result *result,
+                         char *err, size_t errsz);
+
+/* Removes the three files of vbi_run_write from dir (absent ones are fine):
+ * for a caller whose run fails before vbi_run_write, e.g. on a bad case. */
+vbi_status vbi_run_clear(const char *dir, char *err, size_t errsz);
+
 #endif

@@ -7,11 +7,9 @@
  * surfaceless, no window) draws each recorded frame and the frame loop
  * encodes the PNGs on worker threads while the next frame renders.
  *
- *     vbi_render_track *tr;  vbi_sampler s[2];  vbi_renderer *r;
+ *     vbi_render_track *tr;  vbi_renderer *r;
  *     vbi_render_track_create(&model, &c.render, &tr, err, n);
- *     vbi_render_track_samplers(tr, s);
- *     vbi_simulate_case(&c, &model, s, 2, &result, err, n);
- *     vbi_render_track_finish(tr, err, n);
+ *     vbi_render_track_record(tr, &model, &c.solver, NAN, NULL, 0, &result, err, n);
  *     vbi_renderer_create(&c.render, &model, c.title, &r, err, n);
  *     vbi_render_frames(r, tr, &(vbi_render_output){.dir = "out/frames"}, &stats, err, n);
  *     vbi_renderer_free(r);  vbi_render_track_free(tr);
@@ -81,6 +79,17 @@ const vbi_frame_state *vbi_render_track_still(const vbi_render_track *tr);
  * states (give them wheels and state, as the solver's samples have).
  * Returns non-zero (with msg) only when out of memory. */
 int vbi_render_track_add(vbi_render_track *tr, const vbi_sample *s, char *msg, size_t msgsz);
+
+/* The one way to record a run for drawing: simulates model m with solver
+ * settings ss into track tr (made for m by vbi_render_track_create), with
+ * its frame and curve samplers, a still at still_t unless it is NAN
+ * (VBI_ERR_INPUT outside [0, t_end]), and the caller's own
+ * samplers extra[0 .. n_extra-1] in the same run (they see each time first);
+ * then checks every frame and the still were recorded. result may be NULL. */
+vbi_status vbi_render_track_record(vbi_render_track *tr, const vbi_model *m,
+                                   const vbi_solver_settings *ss, double still_t,
+                                   const vbi_sampler *extra, int n_extra, vbi_run_result *result,
+                                   char *err, size_t errsz);
 
 /* Checks, after the run, that every frame time was recorded. */
 vbi_status vbi_render_track_finish(const vbi_render_track *tr, char *err, size_t errsz);

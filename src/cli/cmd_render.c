@@ -48,18 +48,7 @@ static vbi_status simulate(const vbi_case *c, const vbi_model *m, vbi_render_tra
                            const render_options *o, char *err, size_t errsz)
 {
     vbi_status st = vbi_render_track_create(m, &c->render, tr, err, errsz);
-    if (st) return st;
-    if (o->still && (o->at < 0 || o->at > m->t_end))
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "--at %g: the run lasts from 0 to %g s", o->at, m->t_end);
-    vbi_sampler s[3];
-    vbi_render_track_samplers(*tr, s);
-    int n = 2;
-    if (o->still) s[n++] = vbi_render_track_still_sampler(*tr, o->at);
-    vbi_run_result result;
-    st = vbi_simulate_case(c, m, s, n, &result, err, errsz);
-    if (!st) st = vbi_render_track_finish(*tr, err, errsz);
-    if (!st && o->still && !vbi_render_track_still(*tr))
-        st = vbi_fail(err, errsz, VBI_ERR_RENDER, "the solver gave no state at t = %g s", o->at);
+    if (!st) st = vbi_render_track_record(*tr, m, &c->solver, o->still ? o->at : NAN, NULL, 0, NULL, err, errsz);
     return st;
 }
 

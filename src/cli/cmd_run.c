@@ -1,9 +1,9 @@
-/* vbi run CASE -o DIR: history.csv and summary.json for one crossing. */
+/* vbi run CASE -o DIR: history.csv, wheels.csv and summary.json for one
+ * crossing (vbi_run_write), and a summary on the terminal. */
 #include <math.h>
 #include <stdio.h>
 
 #include "cli/commands.h"
-#include "vbi/io.h"
 #include "vbi/output.h"
 #include "vbi/solver.h"
 
@@ -38,18 +38,6 @@ static void print_summary(const vbi_case *c, const vbi_model *m, const vbi_run_r
     printf("  wrote %s/history.csv, %s/wheels.csv, %s/summary.json\n", dir, dir, dir);
 }
 
-typedef struct run_files {
-    vbi_history_writer *history, *wheels;
-} run_files;
-
-/* One sample, two files: history.csv and wheels.csv share the time grid. */
-static int write_rows(void *user, const vbi_sample *s, char *msg, size_t msgsz)
-{
-    run_files *files = user;
-    if (vbi_history_row(files->history, s, msg, msgsz)) return 1;
-    return vbi_wheels_row(files->wheels, s, msg, msgsz);
-}
-
 int cmd_run(int argc, char **argv)
 {
     cli_case_args args;
@@ -57,44 +45,15 @@ int cmd_run(int argc, char **argv)
     if (rc) return rc < 0 ? 0 : 1;
 
     char err[VBI_ERRMSG_SIZE];
-    char history_path[1024], wheels_path[1024], summary_path[1024];
-    vbi_status st = vbi_join_path(history_path, sizeof history_path, args.out_dir, "history.csv",
-                                  err, sizeof err);
-    if (st == VBI_OK) st = vbi_join_path(wheels_path, sizeof wheels_path, args.out_dir,
-                                         "wheels.csv", err, sizeof err);
-    if (st == VBI_OK) st = vbi_join_path(summary_path, sizeof summary_path, args.out_dir,
-                                         "summary.json", err, sizeof err);
-    /* a run that fails, for any reason, must not leave the last run's files behind */
-    const char *outputs[] = {summary_path, history_path, wheels_path};
-    for (size_t i = 0; i < 3 && st == VBI_OK; i++) st = vbi_remove_output(outputs[i], err, sizeof err);
-
     vbi_case c;
-    vbi_model m = {0};
-    if (st == VBI_OK) st = cli_load_case(&args, &c, err, sizeof err);
-    if (st == VBI_OK) st = vbi_model_init(&m, &c, err, sizeof err);
-    if (st == VBI_OK) st = vbi_make_dirs(args.out_dir, err, sizeof err);
-    run_files files = {NULL, NULL};
-    if (st == VBI_OK) st = vbi_history_open(&files.history, history_path, &m, err, sizeof err);
-    if (st == VBI_OK) st = vbi_wheels_open(&files.wheels, wheels_path, &m, err, sizeof err);
+    vbi_model m;
     vbi_run_result result;
-    if (st == VBI_OK) {
-        vbi_sampler rows = {.t0 = 0.0, .step = c.output.step, .fn = write_rows, .user = &files};
-        st = vbi_simulate_case(&c, &m, &rows, 1, &result, err, sizeof err);
-    }
-    /* close both whatever happened; keep the first error */
-    char close_err[VBI_ERRMSG_SIZE];
-    vbi_history_writer *writers[] = {files.history, files.wheels};
-    for (size_t i = 0; i < 2; i++) {
-        if (!writers[i]) continue;
-        vbi_status cs = vbi_history_close(writers[i], st == VBI_OK, close_err, sizeof close_err);
-        if (st == VBI_OK && cs) { st = cs; snprintf(err, sizeof err, "%s", close_err); }
-    }
-    if (st == VBI_OK) st = vbi_summary_write(summary_path, &c, &m, &result, err, sizeof err);
-    /* the three files stand or fall together */
-    for (size_t i = 0; i < 3 && st != VBI_OK; i++) vbi_remove_output(outputs[i], close_err, sizeof close_err);
+    /* a bad case must not leave the last run's files behind either */
+    vbi_status st = vbi_run_clear(args.out_dir, err, sizeof err);
+    if (st == VBI_OK) st = cli_load_case(&args, &c, err, sizeof err);
+    if (st == VBI_OK) st = vbi_run_write(&c, args.out_dir, &m, &result, err, sizeof err);
     if (st != VBI_OK) {
         fprintf(stderr, "vbi run: %s\n", err);
-        vbi_model_free(&m);
         return cli_exit_code(st);
     }
     if (!args.quiet) print_summary(&c, &m, &result, args.out_dir);

@@ -24,7 +24,7 @@ add_dependencies(vbi vbi_shaders)
 
 target_sources(vbi PRIVATE
   gl_context.c context_osmesa.c context_egl.c shaders.c canvas.c text.c plot.c scene.c
-  vehicle.c vehicle_pose.c labels.c track.c renderer.c frames.c figure.c figure_map.c ${VBI_SHADERS_C}
+  vehicle.c vehicle_pose.c labels.c track.c record.c renderer.c frames.c figure.c figure_map.c ${VBI_SHADERS_C}
   ${CMAKE_SOURCE_DIR}/src/image/png_io.c)
 # Both libraries are loaded with dlopen
 # when a context is made (src/render/context_*.c), so commands that draw

@@ -2,6 +2,7 @@
  * a report simulated in parallel (each run its own model and solver). */
 #include <ctype.h>
 #include <errno.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -300,8 +301,8 @@ static vbi_status prepare_record(vbi_study_run *r, const vbi_model *m, recorder 
     return VBI_OK;
 }
 
-/* The animated run's frames, recorded by the same simulation as its curve. */
-static vbi_status prepare_track(vbi_study_run *r, vbi_sampler out[2], char *err, size_t errsz)
+/* The animated run's track, which the run's simulation fills. */
+static vbi_status prepare_track(vbi_study_run *r, char *err, size_t errsz)
 {
     vbi_status st = vbi_render_track_create(r->model, &r->c.render, &r->track, err, errsz);
     if (st) {
@@ -309,7 +310,6 @@ static vbi_status prepare_track(vbi_study_run *r, vbi_sampler out[2], char *err,
         snprintf(why, sizeof why, "%s", err);
         return vbi_fail(err, errsz, st, "animation: %s", why);
     }
-    vbi_render_track_samplers(r->track, out);
     return VBI_OK;
 }
 
@@ -322,12 +322,14 @@ static vbi_status simulate_run(const vbi_study *s, vbi_study_run *r, char *err, 
     if (!m) return vbi_fail(err, errsz, VBI_ERR_INPUT, "the run has no model (simulated already, or not loaded)");
     bool animate = s->base.report.animate && r == &s->runs[0];
     recorder rec;
-    vbi_sampler samplers[3];
     vbi_status st = prepare_record(r, m, &rec, err, errsz);
-    samplers[0] = (vbi_sampler){.t0 = 0.0, .step = r->c.output.step, .fn = record, .user = &rec};
-    if (!st && animate) st = prepare_track(r, samplers + 1, err, errsz);
-    if (!st) st = vbi_simulate_case(&r->c, m, samplers, animate ? 3 : 1, &r->result, err, errsz);
-    if (!st && animate) st = vbi_render_track_finish(r->track, err, errsz);
+    vbi_sampler curve = {.t0 = 0.0, .step = r->c.output.step, .fn = record, .user = &rec};
+    if (!st && animate) st = prepare_track(r, err, errsz);
+    /* the animation in the same simulation: vbi render's recorder */
+    if (!st && animate)
+        st = vbi_render_track_record(r->track, m, &r->c.solver, NAN, &curve, 1, &r->result, err, errsz);
+    else if (!st)
+        st = vbi_simulate_case(&r->c, m, &curve, 1, &r->result, err, errsz);
     if (!st) r->x_front_at_max = vbi_model_kinematics(m, r->result.t_at_max).x[VBI_FRONT];
     if (!animate) free_model(&r->model);
     return st;

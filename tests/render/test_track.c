@@ -48,12 +48,12 @@ static void run(double fps, double time_scale, const char *motion)
     kept *k = calloc(1, sizeof *k);
     k->t = (double)(want / 2) * step;
     k->n_coords = m.n_dofs;
-    vbi_sampler s[3];
-    vbi_render_track_samplers(tr, s);
-    s[2] = (vbi_sampler){.t0 = 0.0, .step = step, .fn = keep, .user = k};
+    /* the recorder, with a sampler of our own and a still at the middle frame */
+    vbi_sampler mine = {.t0 = 0.0, .step = step, .fn = keep, .user = k};
     vbi_run_result res;
-    CHECK(vbi_simulate_case(&c, &m, s, 3, &res, err, sizeof err) == VBI_OK, "%s", err);
-    CHECK(vbi_render_track_finish(tr, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_render_track_record(tr, &m, &c.solver, k->t, &mine, 1, &res, err, sizeof err) == VBI_OK,
+          "%s", err);
+    CHECK(res.t_end == m.t_end && res.steps > 0, "the run's result");
     CHECK(vbi_render_track_frames(tr) == want, "fps %g, scale %g, t_end %g: %ld frames, want %ld", fps,
           time_scale, m.t_end, vbi_render_track_frames(tr), want);
     CHECK(vbi_render_frame_count(m.t_end, fps, time_scale) == want, "vbi_render_frame_count");
@@ -80,7 +80,17 @@ static void run(double fps, double time_scale, const char *motion)
     }
     for (int i = 0; i < m.n_dofs && k->seen; i++)
         CHECK(f->coords[i] == k->coords[i], "coordinate %d: %g, sample %g", i, f->coords[i], k->coords[i]);
+    const vbi_frame_state *still = vbi_render_track_still(tr);
+    CHECK(still && still->t == k->t && still->w_mid == f->w_mid && still->wheels[0].x == f->wheels[0].x,
+          "the still at the middle frame's time is that frame");
     free(k);
+    /* a still outside the run is refused before simulating */
+    vbi_render_track *tr2;
+    CHECK(vbi_render_track_create(&m, &c.render, &tr2, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_render_track_record(tr2, &m, &c.solver, m.t_end + 1, NULL, 0, NULL, err, sizeof err) ==
+                  VBI_ERR_INPUT && vbi_render_track_frames(tr2) == 0,
+          "a still after the end: %s", err);
+    vbi_render_track_free(tr2);
     vbi_model_free(&m);
     vbi_render_track_free(tr);
 }

@@ -1,0 +1,86 @@
+/* vbi_run_write: one crossing into a folder, history.csv, wheels.csv and
+ * summary.json, which stand or fall together. */
+#include <stdio.h>
+#include <string.h>
+
+#include "vbi/io.h"
+#include "vbi/output.h"
+
+static const char *const run_files[] = {"summary.json", "history.csv", "wheels.csv"};
+enum { RUN_FILES = 3, RUN_PATH_SIZE = 1024 };
+
+static vbi_status run_paths(const char *dir, char paths[RUN_FILES][RUN_PATH_SIZE], char *err,
+                            size_t errsz)
+{
+    vbi_status st = VBI_OK;
+    for (int i = 0; i < RUN_FILES && st == VBI_OK; i++)
+        st = vbi_join_path(paths[i], sizeof paths[i], dir, run_files[i], err, errsz);
+    return st;
+}
+
+vbi_status vbi_run_clear(const char *dir, char *err, size_t errsz)
+{
+    char paths[RUN_FILES][RUN_PATH_SIZE];
+    vbi_status st = run_paths(dir, paths, err, errsz);
+    for (int i = 0; i < RUN_FILES && st == VBI_OK; i++) st = vbi_remove_output(paths[i], err, errsz);
+    return st;
+}
+
+typedef struct run_writers {
+    vbi_history_writer *history, *wheels;
+} run_writers;
+
+/* One sample, two files: history.csv and wheels.csv share the time grid. */
+static int write_rows(void *user, const vbi_sample *s, char *msg, size_t msgsz)
+{
+    run_writers *w = user;
+    if (vbi_history_row(w->history, s, msg, msgsz)) return 1;
+    return vbi_wheels_row(w->wheels, s, msg, msgsz);
+}
+
+/* Simulates m into the two CSV files (closed, committed or not, whatever
+ * happens), then writes summary.json; keeps the first error. */
+static vbi_status write_all(const vbi_case *c, const vbi_model *m,
+                            char paths[RUN_FILES][RUN_PATH_SIZE], vbi_run_result *result,
+                            char *err, size_t errsz)
+{
+    run_writers w = {NULL, NULL};
+    vbi_status st = vbi_history_open(&w.history, paths[1], m, err, errsz);
+    if (st == VBI_OK) st = vbi_wheels_open(&w.wheels, paths[2], m, err, errsz);
+    if (st == VBI_OK) {
+        vbi_sampler rows = {.t0 = 0.0, .step = c->output.step, .fn = write_rows, .user = &w};
+        st = vbi_simulate(m, &c->solver, &rows, 1, result, err, errsz);
+    }
+    char close_err[VBI_ERRMSG_SIZE];
+    vbi_history_writer *writers[] = {w.history, w.wheels};
+    for (size_t i = 0; i < 2; i++) {
+        if (!writers[i]) continue;
+        vbi_status cs = vbi_history_close(writers[i], st == VBI_OK, close_err, sizeof close_err);
+        if (st == VBI_OK && cs) { st = cs; snprintf(err, errsz, "%s", close_err); }
+    }
+    if (st == VBI_OK) st = vbi_summary_write(paths[0], c, m, result, err, errsz);
+    return st;
+}
+
+vbi_status vbi_run_write(const vbi_case *c, const char *dir, vbi_model *model, vbi_run_result *result,
+                         char *err, size_t errsz)
+{
+    char paths[RUN_FILES][RUN_PATH_SIZE];
+    vbi_model own;
+    vbi_model *m = model ? model : &own;
+    vbi_run_result r_own;
+    vbi_run_result *r = result ? result : &r_own;
+    memset(m, 0, sizeof *m); /* vbi_model_free is safe on it whatever fails */
+    /* a run that fails, for any reason, must not leave the last run's files behind */
+    vbi_status st = vbi_run_clear(dir, err, errsz);
+    if (st == VBI_OK) st = run_paths(dir, paths, err, errsz);
+    if (st == VBI_OK) st = vbi_model_init(m, c, err, errsz);
+    if (st == VBI_OK) st = vbi_make_dirs(dir, err, errsz);
+    if (st == VBI_OK) st = write_all(c, m, paths, r, err, errsz);
+    if (st != VBI_OK) {
+        char ignored[VBI_ERRMSG_SIZE];
+        vbi_run_clear(dir, ignored, sizeof ignored);
+    }
+    if (st != VBI_OK || !model) vbi_model_free(m);
+    return st;
+}
