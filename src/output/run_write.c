@@ -75,6 +75,7 @@ vbi_status vbi_run_write(const vbi_case *c, const char *dir, vbi_model *model, v
     vbi_status st = vbi_run_clear(dir, err, errsz);
     if (st == VBI_OK) st = run_paths(dir, paths, err, errsz);
     if (st == VBI_OK) st = vbi_model_init(m, c, err, errsz);
+    if (st == VBI_OK) st = vbi_output_check_size(c, m, err, errsz);
     if (st == VBI_OK) st = vbi_make_dirs(dir, err, errsz);
     if (st == VBI_OK) st = write_all(c, m, paths, r, err, errsz);
     if (st != VBI_OK) {
