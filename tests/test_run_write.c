@@ -56,7 +56,7 @@ int main(void)
 
     vbi_model m;
     vbi_run_result r;
-    CHECK(vbi_run_write(&c, out, &m, &r, err, sizeof err) == VBI_OK, "%s", err);
+    CHECK(vbi_run_write(&c, out, NULL, &m, &r, err, sizeof err) == VBI_OK, "%s", err);
     CHECK(entries(out) == 3 && exists(out, "history.csv") && exists(out, "wheels.csv") &&
               exists(out, "summary.json"),
           "the folder holds the three files and nothing else (%d entries)", entries(out));
@@ -96,14 +96,14 @@ int main(void)
     /* a run that fails in the solver leaves none of the three, not even the last run's */
     const char *failing[] = {"motion.a=-4", "bridge.modes=4", "solver.max_steps=10", NULL};
     test_case(&c, failing);
-    vbi_status st = vbi_run_write(&c, out, NULL, NULL, err, sizeof err);
+    vbi_status st = vbi_run_write(&c, out, NULL, NULL, NULL, err, sizeof err);
     CHECK(st == VBI_ERR_SOLVER && strstr(err, "max_steps"), "solver failure: %d %s", (int)st, err);
     CHECK(entries(out) == 0, "after a failed run the folder is empty (%d entries)", entries(out));
 
     /* a folder that cannot be made: an I/O error, no model kept */
     snprintf(path, sizeof path, "%s/own.csv/run", dir);
     test_case(&c, sets);
-    st = vbi_run_write(&c, path, &m, NULL, err, sizeof err);
+    st = vbi_run_write(&c, path, NULL, &m, NULL, err, sizeof err);
     CHECK(st != VBI_OK, "a file in the way of the folder: %s", err);
     vbi_model_free(&m);
 

@@ -9,7 +9,7 @@
  *
  *     vbi_render_track *tr;  vbi_renderer *r;
  *     vbi_render_track_create(&model, &c.render, &tr, err, n);
- *     vbi_render_track_record(tr, &model, &c.solver, NAN, NULL, 0, &result, err, n);
+ *     vbi_render_track_record(tr, &model, &c.solver, NULL, &result, err, n);
  *     vbi_renderer_create(&c.render, &model, c.title, &r, err, n);
  *     vbi_render_frames(r, tr, &(vbi_render_output){.dir = "out/frames"}, &stats, err, n);
  *     vbi_renderer_free(r);  vbi_render_track_free(tr);
@@ -25,6 +25,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "vbi/progress.h"
 #include "vbi/solver.h"
 
 /* One wheel in a frame: what vbi_wheel_state says of it that is drawn. */
@@ -80,16 +81,24 @@ const vbi_frame_state *vbi_render_track_still(const vbi_render_track *tr);
  * Returns non-zero (with msg) only when out of memory. */
 int vbi_render_track_add(vbi_render_track *tr, const vbi_sample *s, char *msg, size_t msgsz);
 
+/* What vbi_render_track_record does beside the frames; zeroed (or NULL):
+ * nothing. */
+typedef struct vbi_render_recording {
+    bool still;               /* also the state at time at (vbi_render_track_still) */
+    double at;                /* s, within [0, t_end] */
+    const vbi_sampler *extra; /* the caller's own samplers, in the same run; */
+    int n_extra;              /* they see each time before the track's */
+    vbi_progress progress;    /* told "simulating t =", t of t_end, at every frame */
+} vbi_render_recording;
+
 /* The one way to record a run for drawing: simulates model m with solver
  * settings ss into track tr (made for m by vbi_render_track_create), with
- * its frame and curve samplers, a still at still_t unless it is NAN
- * (VBI_ERR_INPUT outside [0, t_end]), and the caller's own
- * samplers extra[0 .. n_extra-1] in the same run (they see each time first);
- * then checks every frame and the still were recorded. result may be NULL. */
+ * its frame and curve samplers and what rec asks (a still outside the run is
+ * VBI_ERR_INPUT before anything runs), then checks every frame and the still
+ * were recorded. result may be NULL. */
 vbi_status vbi_render_track_record(vbi_render_track *tr, const vbi_model *m,
-                                   const vbi_solver_settings *ss, double still_t,
-                                   const vbi_sampler *extra, int n_extra, vbi_run_result *result,
-                                   char *err, size_t errsz);
+                                   const vbi_solver_settings *ss, const vbi_render_recording *rec,
+                                   vbi_run_result *result, char *err, size_t errsz);
 
 /* Checks, after the run, that every frame time was recorded. */
 vbi_status vbi_render_track_finish(const vbi_render_track *tr, char *err, size_t errsz);
@@ -162,6 +171,7 @@ typedef struct vbi_render_output {
     bool write_png;         /* false: render and read back only (benchmarks) */
     vbi_frame_sink sink;    /* if not NULL, frames go to it instead of PNG files */
     void *sink_user;
+    vbi_progress progress;  /* told "frames", i of n, after each frame is drawn */
 } vbi_render_output;
 
 /* PNG files into dir, no video, one encoder per CPU, no sink. */

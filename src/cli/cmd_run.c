@@ -51,7 +51,11 @@ int cmd_run(int argc, char **argv)
     /* a bad case must not leave the last run's files behind either */
     vbi_status st = vbi_run_clear(args.out_dir, err, sizeof err);
     if (st == VBI_OK) st = cli_load_case(&args, &c, err, sizeof err);
-    if (st == VBI_OK) st = vbi_run_write(&c, args.out_dir, &m, &result, err, sizeof err);
+    cli_progress progress;
+    cli_progress_init(&progress, "vbi run", args.quiet);
+    vbi_progress told = cli_progress_hook(&progress);
+    if (st == VBI_OK) st = vbi_run_write(&c, args.out_dir, &told, &m, &result, err, sizeof err);
+    cli_progress_end(&progress);
     if (st != VBI_OK) {
         fprintf(stderr, "vbi run: %s\n", err);
         return cli_exit_code(st);

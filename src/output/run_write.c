@@ -28,6 +28,8 @@ vbi_status vbi_run_clear(const char *dir, char *err, size_t errsz)
 
 typedef struct run_writers {
     vbi_history_writer *history, *wheels;
+    const vbi_progress *progress;
+    double t_end;
 } run_writers;
 
 /* One sample, two files: history.csv and wheels.csv share the time grid. */
@@ -35,16 +37,18 @@ static int write_rows(void *user, const vbi_sample *s, char *msg, size_t msgsz)
 {
     run_writers *w = user;
     if (vbi_history_row(w->history, s, msg, msgsz)) return 1;
-    return vbi_wheels_row(w->wheels, s, msg, msgsz);
+    int rc = vbi_wheels_row(w->wheels, s, msg, msgsz);
+    vbi_progress_tell(w->progress, "simulating t =", s->t, w->t_end);
+    return rc;
 }
 
 /* Simulates m into the two CSV files (closed, committed or not, whatever
  * happens), then writes summary.json; keeps the first error. */
 static vbi_status write_all(const vbi_case *c, const vbi_model *m,
-                            char paths[RUN_FILES][RUN_PATH_SIZE], vbi_run_result *result,
-                            char *err, size_t errsz)
+                            char paths[RUN_FILES][RUN_PATH_SIZE], const vbi_progress *progress,
+                            vbi_run_result *result, char *err, size_t errsz)
 {
-    run_writers w = {NULL, NULL};
+    run_writers w = {NULL, NULL, progress, m->t_end};
     vbi_status st = vbi_history_open(&w.history, paths[1], m, err, errsz);
     if (st == VBI_OK) st = vbi_wheels_open(&w.wheels, paths[2], m, err, errsz);
     if (st == VBI_OK) {
@@ -62,8 +66,8 @@ static vbi_status write_all(const vbi_case *c, const vbi_model *m,
     return st;
 }
 
-vbi_status vbi_run_write(const vbi_case *c, const char *dir, vbi_model *model, vbi_run_result *result,
-                         char *err, size_t errsz)
+vbi_status vbi_run_write(const vbi_case *c, const char *dir, const vbi_progress *progress,
+                         vbi_model *model, vbi_run_result *result, char *err, size_t errsz)
 {
     char paths[RUN_FILES][RUN_PATH_SIZE];
     vbi_model own;
@@ -77,7 +81,7 @@ vbi_status vbi_run_write(const vbi_case *c, const char *dir, vbi_model *model, v
     if (st == VBI_OK) st = vbi_model_init(m, c, err, errsz);
     if (st == VBI_OK) st = vbi_output_check_size(c, m, err, errsz);
     if (st == VBI_OK) st = vbi_make_dirs(dir, err, errsz);
-    if (st == VBI_OK) st = write_all(c, m, paths, r, err, errsz);
+    if (st == VBI_OK) st = write_all(c, m, paths, progress, r, err, errsz);
     if (st != VBI_OK) {
         char ignored[VBI_ERRMSG_SIZE];
         vbi_run_clear(dir, ignored, sizeof ignored);

@@ -2,7 +2,6 @@
  * a report simulated in parallel (each run its own model and solver). */
 #include <ctype.h>
 #include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -325,7 +324,8 @@ static vbi_status simulate_run(const vbi_study *s, vbi_study_run *r, char *err, 
     if (!st && animate) st = prepare_track(r, err, errsz);
     /* the animation in the same simulation: vbi render's recorder */
     if (!st && animate)
-        st = vbi_render_track_record(r->track, m, &r->c.solver, NAN, &curve, 1, &r->result, err, errsz);
+        st = vbi_render_track_record(r->track, m, &r->c.solver, &(vbi_render_recording){.extra = &curve, .n_extra = 1},
+                                     &r->result, err, errsz);
     else if (!st)
         st = vbi_simulate_case(&r->c, m, &curve, 1, &r->result, err, errsz);
     if (!st) r->x_front_at_max = vbi_model_kinematics(m, r->result.t_at_max).x[VBI_FRONT];

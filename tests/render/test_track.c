@@ -83,8 +83,8 @@ static void run(double fps, double time_scale, const char *motion)
     /* the recorder, with a sampler of our own and a still at the middle frame */
     vbi_sampler mine = {.t0 = 0.0, .step = step, .fn = keep, .user = k};
     vbi_run_result res;
-    CHECK(vbi_render_track_record(tr, &m, &c.solver, k->t, &mine, 1, &res, err, sizeof err) == VBI_OK,
-          "%s", err);
+    vbi_render_recording rec = {.still = true, .at = k->t, .extra = &mine, .n_extra = 1};
+    CHECK(vbi_render_track_record(tr, &m, &c.solver, &rec, &res, err, sizeof err) == VBI_OK, "%s", err);
     CHECK(res.t_end == m.t_end && res.steps > 0, "the run's result");
     CHECK(vbi_render_track_frames(tr) == want, "fps %g, scale %g, t_end %g: %ld frames, want %ld", fps,
           time_scale, m.t_end, vbi_render_track_frames(tr), want);
@@ -119,8 +119,9 @@ static void run(double fps, double time_scale, const char *motion)
     /* a still outside the run is refused before simulating */
     vbi_render_track *tr2;
     CHECK(vbi_render_track_create(&m, &c.render, &tr2, err, sizeof err) == VBI_OK, "%s", err);
-    CHECK(vbi_render_track_record(tr2, &m, &c.solver, m.t_end + 1, NULL, 0, NULL, err, sizeof err) ==
-                  VBI_ERR_INPUT && vbi_render_track_frames(tr2) == 0,
+    rec = (vbi_render_recording){.still = true, .at = m.t_end + 1};
+    CHECK(vbi_render_track_record(tr2, &m, &c.solver, &rec, NULL, err, sizeof err) == VBI_ERR_INPUT &&
+              vbi_render_track_frames(tr2) == 0,
           "a still after the end: %s", err);
     vbi_render_track_free(tr2);
     vbi_model_free(&m);
