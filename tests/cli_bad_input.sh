@@ -35,7 +35,7 @@ expect 1 "case.ini:2" "[brige]" -- "$(case_file '; comment' '[brige]' 'span = 1'
 expect 1 "case.ini:3" "spam" -- "$(case_file '[bridge]' 'span = 100' 'spam = 1')"
 expect 1 "case.ini:2" "bridge.span" "12x" -- "$(case_file '[bridge]' 'span = 12x')"
 expect 1 "case.ini:2" "bridge.mass" "nan" -- "$(case_file '[bridge]' 'mass = nan')"
-expect 1 "case.ini:2" "bridge.mass" "> 0" -- "$(case_file '[bridge]' 'mass = -15300')"
+expect 1 "case.ini:2" "bridge.mass" ">= 1" -- "$(case_file '[bridge]' 'mass = -15300')"
 expect 1 "case.ini:3" "vehicle.body_mass" -- "$(case_file '' '[vehicle]' 'body_mass = -1')"
 expect 1 "case.ini:2" "bridge.EI" -- "$(case_file '[bridge]' 'EI = 0')"
 expect 1 "case.ini:2" "syntax error" -- "$(case_file '[bridge]' 'this line has no equals sign')"
@@ -106,6 +106,8 @@ expect 1 "road.dz" "<= 1 m" -- $good --set road.profile=step --set road.dz=1e300
 expect 1 "no_such_road.csv" -- $good --set road.profile=file --set "road.file=$work/no_such_road.csv"
 expect 1 "case.ini:3" "vehicle.far.front_start" "beyond the span" -- "$(case_file '[vehicle.far]' 'v0 = 10' 'front_start = 500')"
 expect 1 "road.start" "span" -- $good --set road.profile=sine --set road.start=150
+expect 1 "case.ini:5" "render.follow = 'north'" "auto or one of east, west" -- "$(case_file '[vehicle.east]' '[vehicle.west]' 'direction = -x' '[render]' 'follow = north')"
+expect 1 "render.vehicle_exaggeration" "> 0" -- $good --set render.vehicle_exaggeration=0
 # a failing run into a folder of an earlier good run leaves none of its files
 "$vbi" run $good -o "$work/again" -q
 "$vbi" run $good -o "$work/again" --set solver.max_steps=10 2>/dev/null
