@@ -1,5 +1,5 @@
-/* The one helper every module uses to report a failure, and the one way a
- * message quotes text from a file. */
+/* The one helper every module uses to report a failure, the one way a
+ * message quotes text from a file, and the status list's names. */
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -49,4 +49,24 @@ const char *vbi_excerpt(const char *text, size_t n, char *out, size_t outsz)
     if (cut) { memcpy(out + k, "...", 3); k += 3; }
     out[k] = '\0';
     return out;
+}
+
+const char *vbi_status_name(vbi_status st)
+{
+    switch (st) {
+#define NAME_CASE(id, value, name, exit_code, meaning) case id: return name;
+        VBI_STATUS_LIST(NAME_CASE)
+#undef NAME_CASE
+    }
+    return "unknown";
+}
+
+int vbi_status_exit_code(vbi_status st)
+{
+    switch (st) {
+#define EXIT_CASE(id, value, name, exit_code, meaning) case id: return exit_code;
+        VBI_STATUS_LIST(EXIT_CASE)
+#undef EXIT_CASE
+    }
+    return 3;
 }
