@@ -42,25 +42,6 @@ vbi_progress cli_progress_hook(cli_progress *p)
     return (vbi_progress){show, p};
 }
 
-static int on_sample(void *user, const vbi_sample *s, char *msg, size_t msgsz)
-{
-    cli_progress *p = user;
-    int rc = p->inner.fn(p->inner.user, s, msg, msgsz);
-    show(p, "simulating t =", s->t, p->t_end);
-    return rc;
-}
-
-void cli_progress_wrap(cli_progress *p, vbi_sampler *s, double t_end)
-{
-    /* riding on a sampler the command has anyway: a sampler of its own
-     * would make the solver interpolate at times of its own, which costs
-     * right-hand-side evaluations that summary.json counts */
-    p->t_end = t_end;
-    p->inner = *s;
-    s->fn = on_sample;
-    s->user = p;
-}
-
 void cli_progress_end(cli_progress *p)
 {
     if (p->shown) fputc('\n', stderr);

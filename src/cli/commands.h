@@ -38,17 +38,13 @@ int cli_exit_code(vbi_status st);
 typedef struct cli_progress {
     const char *cmd;
     bool on, shown;
-    double start, last, t_end;
+    double start, last;
     int width;
-    vbi_sampler inner; /* the sampler cli_progress_wrap rides on */
 } cli_progress;
 
 void cli_progress_init(cli_progress *p, const char *cmd, bool quiet);
 /* For the library's vbi_progress fields. */
 vbi_progress cli_progress_hook(cli_progress *p);
-/* Makes sampler s also show the simulated time of t_end (s keeps its
- * times and its own callback). */
-void cli_progress_wrap(cli_progress *p, vbi_sampler *s, double t_end);
 /* Ends the line, if one was shown, before anything else is printed. */
 void cli_progress_end(cli_progress *p);
 
