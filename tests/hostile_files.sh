@@ -73,6 +73,15 @@ expect_run() {
     [ $good -eq 1 ] && ok || bad "vbi $* -> exit $rc: $(head -c 300 "$work/stderr") (wanted $code ${needles[*]})"
 }
 
+# a report's figures folder: a link planted at out/figures is replaced, not written through
+mkdir -p "$work/victim_dir" "$work/rep"
+ln -s ../victim_dir "$work/rep/figures"
+"$vbi" report $good -o "$work/rep" -q >/dev/null 2>"$work/err"
+rc=$?
+[ -z "$(ls -A "$work/victim_dir")" ] && ok || bad "vbi report moved its figures through a planted link (rc $rc): $(ls -A "$work/victim_dir" | head -3)"
+[ $rc -eq 0 ] && [ -d "$work/rep/figures" ] && [ ! -L "$work/rep/figures" ] && ok ||
+    bad "vbi report: figures/ is not a folder of its own (rc $rc): $(cat "$work/err")"
+
 # ---- 2. NUL bytes never cut a value short ------------------------------------
 printf '[bridge]\nspan = 1\0000\n' >"$work/nul.ini"
 expect_run 1 "nul.ini:2" "NUL" -- run "$work/nul.ini" -o "$work/o2a" -q

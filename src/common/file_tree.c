@@ -40,6 +40,11 @@ vbi_status vbi_move_into_place(const char *from_dir, const char *to_dir, const c
             return vbi_fail(err, errsz, VBI_ERR_IO, "cannot move %s into place: %s", to, strerror(errno));
         return VBI_OK;
     }
+    /* a link planted at the folder's final name is replaced, as rename
+     * replaces one at a file's: the outputs never land where it points */
+    struct stat at;
+    if (lstat(to, &at) == 0 && S_ISLNK(at.st_mode) && unlink(to) != 0)
+        return vbi_fail(err, errsz, VBI_ERR_IO, "cannot replace the link at %s: %s", to, strerror(errno));
     vbi_status st = vbi_make_dirs(to, err, errsz);
     if (st) return st;
     DIR *dir = opendir(from);
