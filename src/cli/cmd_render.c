@@ -55,19 +55,8 @@ static vbi_status simulate(const vbi_case *c, const vbi_model *m, vbi_render_tra
 {
     vbi_status st = vbi_render_track_create(m, &c->render, tr, err, errsz);
     if (st) return st;
-    if (o->still && (o->at < 0 || o->at > m->t_end))
-        return vbi_fail(err, errsz, VBI_ERR_INPUT, "--at %g: the run lasts from 0 to %g s", o->at, m->t_end);
-    vbi_sampler s[3];
-    vbi_render_track_samplers(*tr, s);
-    cli_progress_wrap(&o->progress, &s[0], m->t_end);
-    int n = 2;
-    if (o->still) s[n++] = vbi_render_track_still_sampler(*tr, o->at);
-    vbi_run_result result;
-    st = vbi_simulate_case(c, m, s, n, &result, err, errsz);
-    if (!st) st = vbi_render_track_finish(*tr, err, errsz);
-    if (!st && o->still && !vbi_render_track_still(*tr))
-        st = vbi_fail(err, errsz, VBI_ERR_RENDER, "the solver gave no state at t = %g s", o->at);
-    return st;
+    vbi_render_recording rec = {.still = o->still, .at = o->at, .progress = cli_progress_hook(&o->progress)};
+    return vbi_render_track_record(*tr, m, &c->solver, &rec, NULL, err, errsz);
 }
 
 static vbi_status render(const vbi_case *c, const vbi_model *m, const vbi_render_track *tr,
