@@ -1,5 +1,5 @@
 /* How the report writes text and numbers: case text escaped, a true minus
- * sign, exponents as 1.72e11, units as N·m² and m/s², times in seconds. One
+ * sign, exponents as 1.72e11, units as N·m² and m/s². One
  * copy of these rules for every part of report.html. */
 #include <math.h>
 #include <stdio.h>
@@ -72,12 +72,4 @@ void html_unit(FILE *f, const char *unit)
         else if (*p == '&' || *p == '<' || *p == '>' || *p == '"') { char c[2] = {*p, 0}; html_esc(f, c); }
         else fputc(*p, f);
     }
-}
-
-void html_seconds(FILE *f, double t)
-{
-    if (!isfinite(t)) { fputs("&mdash;", f); return; }
-    double a = fabs(t);
-    html_num(f, a >= 100 ? "%.0f" : a >= 10 ? "%.1f" : a >= 1 ? "%.2f" : "%.3g", t);
-    fputs("&nbsp;s", f);
 }

@@ -18,7 +18,5 @@ void html_value(FILE *f, const char *text);
 /* A unit of the key table ("N m^2", "m/s^2") as N·m², m/s². */
 void html_unit(FILE *f, const char *unit);
 
-/* A time as "40.8 s" (three significant digits, a true minus). */
-void html_seconds(FILE *f, double t);
 
 #endif
