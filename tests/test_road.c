@@ -576,6 +576,15 @@ static void file_errors(void)
     file_error("x,z\n\n0,0\n", 3, VBI_ERR_INPUT, "at least 2 points");
     file_error("0,0\nx,z\n", 2, VBI_ERR_INPUT, "x = 'x' is not a number");
     file_error("0,0\n1,2,3\n", 2, VBI_ERR_INPUT, "more than two columns");
+    /* a file that never showed itself a profile is not quoted (issue 13.8) */
+    file_error("root:x:0:0\nsecret words\n", 2, VBI_ERR_INPUT, "x is not a number");
+    {
+        char path[64], err[VBI_ERRMSG_SIZE] = "";
+        vbi_road r;
+        load("root:x:0:0\nsecret words\n", &r, path, err, sizeof err);
+        CHECK(strstr(err, "secret") == NULL, "a foreign file's text is quoted: '%s'", err);
+        vbi_road_free(&r);
+    }
     char long_line[2100] = "0,0\n1,";
     memset(long_line + strlen(long_line), '5', 2000);
     long_line[2006] = '\0';

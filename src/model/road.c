@@ -362,6 +362,18 @@ static vbi_status add_point(profile_reader *rd, double x, double z)
     return VBI_OK;
 }
 
+/* " = 'text'" for a message about a field, or "" while no point has been
+ * read: a file that has not shown itself a profile (a case's road.file
+ * naming any readable file) is never quoted (issue 13.8). */
+static const char *quoted(const profile_reader *rd, const char *field, char *out, size_t outsz)
+{
+    if (rd->n == 0) return "";
+    char excerpt[VBI_EXCERPT_SIZE];
+    vbi_excerpt(field, (size_t)field_length(field), excerpt, sizeof excerpt);
+    snprintf(out, outsz, " = '%s'", excerpt);
+    return out;
+}
+
 /* One line without its line end: blank, a comment, the header (text before
  * the first point) or a point. */
 static vbi_status read_line(profile_reader *rd, const char *text)
@@ -369,25 +381,26 @@ static vbi_status read_line(profile_reader *rd, const char *text)
     const char *p = skip_blanks(text), *field = p;
     if (*p == '\0' || *p == '#') return VBI_OK;
     double x, z;
+    char q[VBI_EXCERPT_SIZE + 8];
     if (!read_number(&p, &x)) {
         if (rd->n == 0 && !rd->header_seen) {
             rd->header_seen = true;
             return VBI_OK;
         }
-        return bad_line(rd, "x = '%.*s' is not a number (" ALLOWED "; one header line before them)",
-                        field_length(field), field);
+        return bad_line(rd, "x%s is not a number (" ALLOWED "; one header line before them)",
+                        quoted(rd, field, q, sizeof q));
     }
     p = skip_blanks(p);
     if (*p == '\0') return bad_line(rd, "one column only (" ALLOWED ")");
     if (*p != ',')
-        return bad_line(rd, "x = '%.*s' is not a number (" ALLOWED ")", field_length(field), field);
+        return bad_line(rd, "x%s is not a number (" ALLOWED ")", quoted(rd, field, q, sizeof q));
     p = skip_blanks(p + 1);
     field = p;
     if (*p == '\0' || *p == ',') return bad_line(rd, "z is missing (" ALLOWED ")");
     bool number = read_number(&p, &z);
     p = skip_blanks(p);
     if (!number || (*p != '\0' && *p != ','))
-        return bad_line(rd, "z = '%.*s' is not a number (" ALLOWED ")", field_length(field), field);
+        return bad_line(rd, "z%s is not a number (" ALLOWED ")", quoted(rd, field, q, sizeof q));
     if (*p == ',') return bad_line(rd, "more than two columns (" ALLOWED ")");
     return add_point(rd, x, z);
 }
